@@ -2,6 +2,7 @@
 // pairs against Hairer's published DOPRI5 run of the Arenstorf orbit
 // (../shared/reference/README.md, section 5).
 
+#include <post/integrate/adams.hpp>
 #include <post/integrate/adaptive_runge_kutta.hpp>
 #include <post/integrate/cooper_verner8.hpp>
 #include <post/integrate/dop853.hpp>
@@ -184,4 +185,39 @@ TEST_CASE("steps that end where the right-hand side changes piece keep the metho
   // Without the pieces the controller gropes for the jump with rejected steps.
   dopri5.integrate(f, 0.0, Vector2(0.0, 0.0), 1.0);
   CHECK(dopri5.stats().rejected >= tracked_rejections + 10);
+}
+
+TEST_CASE("across a change of piece every integrator's steps are contiguous and their dense output exact to tolerance") {
+  // The problem above; each step's dense output at its middle against y(t) = sin t before the
+  // jump and sin(1/3) + 2 (sin t - sin(1/3)) after it.
+  using Vector2 = Eigen::Matrix<double, 2, 1>;
+  const auto f = [](double, const Vector2& x) { return Vector2(1.0, (x[0] < 1.0 / 3.0 ? 1.0 : 2.0) * std::cos(x[0])); };
+  const auto piece = [](double, const Vector2& x) { return x[0] < 1.0 / 3.0; };
+  const auto exact = [](double t) {
+    return t < 1.0 / 3.0 ? std::sin(t) : std::sin(1.0 / 3.0) + 2.0 * (std::sin(t) - std::sin(1.0 / 3.0));
+  };
+  post::StepControl control;
+  control.relative_tolerance = control.absolute_tolerance = 1e-11;
+  control.initial_step = 0.1;
+  const auto check = [&](auto integrator) {
+    double end = 0.0, worst = 0.0;
+    std::size_t gaps = 0, steps = 0;
+    integrator.integrate(
+        f, 0.0, Vector2(0.0, 0.0), 1.0,
+        [&](const auto& step) {
+          gaps += step.t0 != end;
+          end = step.t1;
+          ++steps;
+          const double middle = 0.5 * (step.t0 + step.t1);
+          worst = std::max(worst, std::abs(step.at(middle)[1] - exact(middle)));
+        },
+        piece);
+    CHECK(gaps == 0);
+    CHECK(end == 1.0);
+    CHECK(steps > 3);
+    CHECK(worst < 1e-9);
+  };
+  check(post::AdaptiveRungeKutta<post::DormandPrince54>(control));
+  check(post::AdaptiveRungeKutta<post::Dop853>(control));
+  check(post::AdamsPredictorCorrector(control));
 }

@@ -38,27 +38,47 @@ std::vector<post::PhaseInput<>> sample_ascent_with(const post::PhaseIntegrator& 
 
 }  // namespace
 
-TEST_CASE("an adaptive phase finds an event on speed to its tolerance at the analytic time") {
+TEST_CASE("an adaptive phase finds an event on speed on its dense output, to its tolerance at the analytic time") {
   const post::Simulator<post::NoAtmosphere<>> sim(free_space(), post::NoAtmosphere<>(),
                                                   post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
   post::SimulationOptions options;
   options.event_tolerance = 1e-9;
   const double v_e = kG0 * 300.0, m_dot = 1.0e6 / v_e;
-  post::StepControl tight;
-  tight.relative_tolerance = tight.absolute_tolerance = 1e-12;
-  for (const auto& integrator : {adaptive<post::DormandPrince54>(1e-12), adaptive<post::Dop853>(1e-12),
-                                 post::PhaseIntegrator(post::AdamsIntegration{tight})}) {
-    const auto result = sim.run({{.name = "burn",
-                                  .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}},
-                                  .integrator = integrator,
-                                  .end = {"inertial_speed", 1000.0}}},
-                                options);
+  const double exact = 5.0e4 / m_dot * (1.0 - std::exp(-1000.0 / v_e));  // the rocket equation
+  const auto time_error = [&](const post::PhaseIntegrator& integrator, post::SimulationResult* out = nullptr) {
+    auto result = sim.run({{.name = "burn",
+                            .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}},
+                            .integrator = integrator,
+                            .end = {"inertial_speed", 1000.0}}},
+                          options);
     CHECK(std::abs(result.final.variables.inertial_speed - 1000.0) <= 1e-9);
-    CHECK(result.final.variables.time ==
-          doctest::Approx(5.0e4 / m_dot * (1.0 - std::exp(-1000.0 / v_e))).epsilon(1e-11));
-    // Fewer steps than RK4's 84 of 0.5 s.
-    CHECK(result.samples.size() < 80);
-  }
+    const double error = std::abs(result.final.variables.time - exact) / exact;
+    if (out) *out = std::move(result);
+    return error;
+  };
+  const auto adams = [](double tolerance) {
+    post::StepControl control;
+    control.relative_tolerance = tolerance;
+    control.absolute_tolerance = tolerance * 1e3;
+    return post::PhaseIntegrator(post::AdamsIntegration{control});
+  };
+  post::SimulationResult dopri5, dop853;
+  // The event's time is as accurate as the dense output at the event: its error is proportional
+  // to the tolerance (measured at 1e-12: 1.3e-11 for DOPRI5's 4th-order dense output, 1e-12 for
+  // DOP853's 7th-order one, 1.6e-12 for the Adams interpolant) and falls with it.
+  CHECK(time_error(adaptive<post::DormandPrince54>(1e-12), &dopri5) < 2e-11);
+  CHECK(time_error(adaptive<post::Dop853>(1e-12), &dop853) < 2e-11);
+  CHECK(time_error(adams(1e-12)) < 2e-11);
+  CHECK(time_error(adaptive<post::DormandPrince54>(1e-9)) > 100.0 * time_error(adaptive<post::DormandPrince54>(1e-12)));
+  CHECK(time_error(adams(1e-9)) > 100.0 * time_error(adams(1e-12)));
+  // No step is retaken to find it: the evaluations are the start's two (f0 and Hairer's initial
+  // step), the steps' (none is rejected here) and, for DOP853, its dense output's 3 extra stages.
+  const std::size_t dopri5_steps = dopri5.samples.size() - 1, dop853_steps = dop853.samples.size() - 1;
+  CHECK(dopri5.phase_evaluations.at(0) == 2 + 6 * dopri5_steps);
+  CHECK(dop853.phase_evaluations.at(0) == 2 + 12 * dop853_steps + 3);
+  // Fewer steps than RK4's 84 of 0.5 s.
+  CHECK(dopri5_steps < 30);
+  CHECK(dop853_steps < 10);
 }
 
 TEST_CASE("the sample ascent flown by DOPRI5, DOP853 and Adams agrees with RK4 at POST's steps and across methods") {

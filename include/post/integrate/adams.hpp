@@ -110,9 +110,10 @@ class AdamsPredictorCorrector {
 
   /// \brief Advances `s` by one step toward `t_limit`, never past it; returns true when it landed
   /// on it. Where the step ends in another piece, the change is located on the interpolating
-  /// polynomial, the step is retaken to end just before it, and the method restarts at order 1
-  /// there with the derivative of the new piece (a multistep method cannot difference across a
-  /// kink).
+  /// polynomial and the step is retaken to end just before it; when the retaken step lands there,
+  /// the method restarts at order 1 with the derivative of the new piece (a multistep method
+  /// cannot difference across a kink), and when its error test shortens it, the next step heads
+  /// for the change again. Either way one step is taken, so `last_step` covers all of it.
   template <class Rhs, class State, class Key, class Piece = NoPieces>
   bool advance(const Rhs& f, Session<State, Key>& s, double t_limit, const Piece& piece = {}) {
     const double remaining = t_limit - s.t;
@@ -128,10 +129,7 @@ class AdamsPredictorCorrector {
     if (std::abs(s.h) > std::abs(remaining)) s.h = remaining;
     s.h = std::copysign(std::min(std::abs(s.h), control_.max_step), remaining);
     const Session<State, Key> before = s;
-    s.t_previous = s.t;
-    step(f, s);
-    bool landed = std::abs(t_limit - s.t) <= 4.0 * kRound * std::abs(t_limit);
-    if (landed) s.t = t_limit;
+    bool landed = step_toward(f, s, t_limit);
     if constexpr (!std::same_as<Piece, NoPieces>) {
       if (!(piece(s.t, s.x) == s.piece)) {
         const Step<State> view = last_step(f, s);
@@ -139,9 +137,9 @@ class AdamsPredictorCorrector {
         const State across = view.at(outside);
         if (inside != before.t) {
           s = before;
-          while (!advance(f, s, inside)) {
-          }
-          landed = s.t == t_limit;
+          s.h = inside - s.t;
+          landed = false;  // the change lies before t_limit
+          if (!step_toward(f, s, inside)) return false;
         }
         s.start = true;
         s.start_derivative = f(outside, across);
@@ -183,6 +181,17 @@ class AdamsPredictorCorrector {
 
  private:
   static constexpr double kRound = std::numeric_limits<double>::epsilon();
+
+  /// One step of `s` from its current point, which ends on `t_end` when it comes within rounding
+  /// of it; returns whether it did.
+  template <class Rhs, class State, class Key>
+  bool step_toward(const Rhs& f, Session<State, Key>& s, double t_end) {
+    s.t_previous = s.t;
+    step(f, s);
+    if (!(std::abs(t_end - s.t) <= 4.0 * kRound * std::abs(t_end))) return false;
+    s.t = t_end;
+    return true;
+  }
   // Shampine and Gordon's gstr(i) = |gamma*_i|, the error constants of the corrector, and 2^i.
   static constexpr std::array<double, 14> kErrorConstant{0.0,    0.5,     0.0833,  0.0417,  0.0264,  0.0188,  0.0143,
                                                          0.0114, 0.00936, 0.00789, 0.00679, 0.00592, 0.00524, 0.00468};

@@ -34,7 +34,9 @@ class AcceptedStep {
   AcceptedStep(double start, double end, const State& x_start, const State& x_end,
                const std::array<State, M::tableau.stages>& stages, const State& f_end, const Rhs& f,
                IntegrationStats& stats)
-      : t0(start), t1(end), x0(x_start), x1(x_end), k(stages), f1(f_end), f_(f), stats_(stats) {}
+      : t0(start), t1(end), x0(x_start), x1(x_end), k(stages), f1(f_end), f_(f), stats_(stats) {
+    extra_.fill(x_start);  // placeholders until the extra stages are evaluated
+  }
 
   double t0;
   double t1;
@@ -47,11 +49,12 @@ class AcceptedStep {
   State at(double t) const requires DenseOutputMethod<M> {
     const double h = t1 - t0;
     if constexpr (M::dense_stages > 0) {
-      if (!extra_) {
+      if (!have_extra_) {
         extra_ = M::dense_extra_stages(f_, t0, h, x0, k, f1);
+        have_extra_ = true;
         stats_.evaluations += M::dense_stages;
       }
-      return M::interpolate((t - t0) / h, h, x0, x1, k, f1, *extra_);
+      return M::interpolate((t - t0) / h, h, x0, x1, k, f1, extra_);
     } else {
       return M::interpolate((t - t0) / h, h, x0, x1, k, f1, std::array<State, 0>{});
     }
@@ -68,7 +71,8 @@ class AcceptedStep {
 
   const Rhs& f_;
   IntegrationStats& stats_;
-  mutable std::optional<std::array<State, extra_stages()>> extra_;
+  mutable bool have_extra_ = false;
+  mutable std::array<State, extra_stages()> extra_;
 };
 
 /// \brief Integrates with the embedded pair `M` (Hairer, Norsett and Wanner, Solving ODEs I,
@@ -95,6 +99,7 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
     State f;         ///< dx/dt there: the first stage of the next step
     double t_previous = 0.0;
     State x_previous;
+    State f_end;                  ///< dx/dt at the end of the last step, in its piece (for the dense output)
     std::array<State, stages> k;  ///< the stages of the last step
     double h = 0.0;               ///< the next step to try, signed
     double previous_error = 1e-4;
@@ -113,7 +118,7 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
     Session<State, std::decay_t<decltype(piece(t0, x0))>> s;
     s.t = s.t_previous = t0;
     s.x = s.x_previous = s.across = x0;
-    s.f = f(t0, x0);
+    s.f = s.f_end = f(t0, x0);
     ++stats_.evaluations;
     const double direction = t1 >= t0 ? 1.0 : -1.0;
     s.h = direction * (control_.initial_step > 0.0 ? control_.initial_step : initial_step(f, t0, x0, s.f, t1));
@@ -183,7 +188,8 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
       double h_next = h / factor;
       if (s.after_rejection) h_next = direction * std::min(std::abs(h_next), std::abs(h));
       s.after_rejection = false;
-      State f_next = end_derivative(f, t_next, x1, k);
+      s.f_end = end_derivative(f, t_next, x1, k);
+      State f_next = s.f_end;
       if constexpr (tracks_pieces) {
         s.piece = piece(t_next, x1);
         if (s.cutting) {
@@ -209,7 +215,7 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
   /// \brief The last accepted step of `s`, with its dense output; valid until `s` advances.
   template <class Rhs, class State, class Key>
   AcceptedStep<M, State, Rhs> last_step(const Rhs& f, const Session<State, Key>& s) {
-    return AcceptedStep<M, State, Rhs>(s.t_previous, s.t, s.x_previous, s.x, s.k, s.f, f, stats_);
+    return AcceptedStep<M, State, Rhs>(s.t_previous, s.t, s.x_previous, s.x, s.k, s.f_end, f, stats_);
   }
 
   /// \brief x(t1) from x(t0) = x0, calling `observe(step)` with each `AcceptedStep`.

@@ -13,7 +13,8 @@ namespace post {
 /// value) is within `tolerance`, given g0 at 0 and g1 at h of opposite signs. Each iterate is the
 /// secant time-to-go of seed eq. 30 across the bracket; the Illinois modification keeps the
 /// bracket and its convergence superlinear when the criterion is curved.
-/// \param advance `advance(c)` returns the state a step `c` from the step's start
+/// \param advance `advance(c)` returns the state a time `c` into the step (a retaken step, or
+/// the integrator's dense output)
 /// \param distance `distance(c, state)` returns g at that state
 /// \param at_h the state at `h`
 /// \param h in: the step that bracketed the event; out: the step to the event

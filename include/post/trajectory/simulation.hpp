@@ -185,6 +185,7 @@ class Simulator {
     result.phase_sample = first(previous.phase_sample, k);
     result.phase_event = first(previous.phase_event, k);
     result.phase_names = first(previous.phase_names, k);
+    result.phase_evaluations = first(previous.phase_evaluations, k);
     Run run;
     std::size_t current = 0;
     replay(phases, 0, run, [&] { begin_phase(phases, 0, run); });
@@ -368,6 +369,7 @@ class Simulator {
     result.phase_starts.push_back(after);
     result.phase_sample.push_back(result.samples.size());
     result.phase_names.push_back(phase_name(phases, k));
+    result.phase_evaluations.push_back(0);
   }
 
   /// Applies phase `k`'s input, cancels the secondary events of the phase before and arms the
@@ -508,7 +510,7 @@ class Simulator {
   /// none when a step leaves the altitude bounds. `g` is the primary criterion's distance.
   std::optional<std::size_t> fly_to_event(const FixedStepRk4&, const Leg& leg, Run& run, SimulationResult& result,
                                           double& g, std::size_t& steps) const {
-    const auto rhs = [&](double time, const State3<double>& state) { return derivative(run.active, time, state); };
+    const auto rhs = counted_derivative(run, result);
     return fly_steps(
         leg, run, result, g, steps, [&] { return run.active.step; },
         [&](double t, const State3<double>& x, double h) { return rk4_step(rhs, t, x, h); });
@@ -529,8 +531,8 @@ class Simulator {
       }
       const double t = run.t;
       const State3<double> x = run.x;
-      const auto restep = [&](double c) { return advance(t, x, c); };
-      if (const auto stop = finish_step(leg, run, result, g, h, landing, advance(t, x, h), restep)) return *stop;
+      const auto retaken = [&](double c) { return advance(t, x, c); };
+      if (const auto stop = finish_step(leg, run, result, g, h, landing, advance(t, x, h), retaken)) return *stop;
     }
   }
 
@@ -546,7 +548,8 @@ class Simulator {
   template <class Method>
   std::optional<std::size_t> fly_to_event(const EnckeIntegration<Method>& choice, const Leg& leg, Run& run,
                                           SimulationResult& result, double& g, std::size_t& steps) const {
-    if (!(derivative(run.active, run.t, run.x).mass == 0.0)) {
+    const auto rhs = counted_derivative(run, result);
+    if (!(rhs(run.t, run.x).mass == 0.0)) {
       throw InputError("Encke's method integrates coasts, and the phase's engines burn",
                        "give the phase no engines, or another integrator");
     }
@@ -557,7 +560,7 @@ class Simulator {
     const double mass = run.x.mass;
     const EnckeStep<Method> encke{planet_.gravitational_parameter};
     const auto acceleration = [&](double time, const Vector3<Eci>& r, const Vector3<Eci>& v) {
-      return derivative(run.active, time, State3<double>{r, v, mass}).velocity;
+      return rhs(time, State3<double>{r, v, mass}).velocity;
     };
     const auto advance = [&](double t, const State3<double>& x, double h) {
       const ConicState<Eci> end = encke.step(acceleration, t, ConicState<Eci>{x.position, x.velocity}, h);
@@ -577,8 +580,9 @@ class Simulator {
     }
     const double mu = planet_.gravitational_parameter;
     const double mass = run.x.mass;
+    const auto rhs = counted_derivative(run, result);
     const auto advance = [&](double t, const State3<double>& x, double h) {
-      require_two_body(run.active, t, x);
+      require_two_body(rhs, t, x);
       const ConicState<Eci> end = kepler_propagate(ConicState<Eci>{x.position, x.velocity}, mu, h);
       return State3<double>{end.position, end.velocity, mass};
     };
@@ -586,10 +590,11 @@ class Simulator {
     return fly_steps(leg, run, result, g, steps, nominal, advance);
   }
 
-  /// Throws `DomainError` unless the motion at (t, x) is two-body: no mass flow, and an
-  /// acceleration within 1e-9 of the planet's point-mass field.
-  void require_two_body(const PhaseData& active, double t, const State3<double>& x) const {
-    const State3<double> d = derivative(active, t, x);
+  /// Throws `DomainError` unless the motion at (t, x) under the right-hand side `rhs` is two-body:
+  /// no mass flow, and an acceleration within 1e-9 of the planet's point-mass field.
+  template <class Rhs>
+  void require_two_body(const Rhs& rhs, double t, const State3<double>& x) const {
+    const State3<double> d = rhs(t, x);
     const double r = x.position.norm();
     const Vector3<Eci> two_body = x.position * (-planet_.gravitational_parameter / (r * r * r));
     const double departure = (d.velocity - two_body).norm();
@@ -613,32 +618,36 @@ class Simulator {
   }
 
   /// An adaptive integrator (a pair or Adams) to the next event: its steps land on criteria in
-  /// time, end where the model changes piece, and a step that brackets another criterion is
-  /// retaken to the event time the secant iteration finds (each iterate a step of the method from
-  /// the bracketing step's start).
+  /// time and end where the model changes piece, and in a step that brackets another criterion
+  /// the secant iteration runs on the step's dense output (no step is retaken).
   template <class Choice>
   std::optional<std::size_t> fly_to_event(const Choice& choice, const Leg& leg, Run& run, SimulationResult& result,
                                           double& g, std::size_t& steps) const {
-    const auto rhs = [&](double time, const State3<double>& state) { return derivative(run.active, time, state); };
+    const auto rhs = counted_derivative(run, result);
     const auto piece_of = [&](double time, const State3<double>& state) { return piece(run.active, time, state); };
     auto integrator = integrator_for(choice);
     auto session = integrator.begin(rhs, run.t, run.x, leg.options.max_time, piece_of);
     while (true) {
       count_step(leg, run.t, steps);
       const auto [due, landing] = landing_step(leg, run, g, leg.options.max_time - run.t);
-      const auto before = session;
       const bool landed = integrator.advance(rhs, session, run.t + due, piece_of);
-      const double h = session.t - run.t;
-      const auto restep = [&](double c) {
-        auto retaken = before;
-        while (!integrator.advance(rhs, retaken, before.t + c, piece_of)) {
-        }
-        return retaken.x;
-      };
-      if (const auto stop = finish_step(leg, run, result, g, h, landed ? landing : std::nullopt, session.x, restep)) {
+      const auto step = integrator.last_step(rhs, session);
+      const double t0 = run.t;
+      const auto dense = [&](double c) { return step.at(t0 + c); };
+      if (const auto stop =
+              finish_step(leg, run, result, g, session.t - t0, landed ? landing : std::nullopt, session.x, dense)) {
         return *stop;
       }
     }
+  }
+
+  /// The right-hand side of the phase in force in `run`, counting its evaluations in the phase's
+  /// entry of `result.phase_evaluations`.
+  auto counted_derivative(const Run& run, SimulationResult& result) const {
+    return [this, &active = run.active, &count = result.phase_evaluations.back()](double t, const State3<double>& x) {
+      ++count;
+      return derivative(active, t, x);
+    };
   }
 
   void count_step(const Leg& leg, double t, std::size_t& steps) const {
@@ -671,14 +680,14 @@ class Simulator {
   }
 
   /// Ends a step of `h` from `run` to `next`: finds the earliest event in it (a landing, or a sign
-  /// change located by the secant iteration on `restep(c)`, the state a step `c` from the start),
-  /// records the sample at the step's end or at the event, and moves `run` there. Returns the
-  /// event (see `fly_to_event`) when the step ends on one or leaves the altitude bounds, else
-  /// nothing.
-  template <class Restep>
+  /// change located by the secant iteration on `state_at(c)`, the state a time `c` into the step
+  /// from a retaken step or the dense output), records the sample at the step's end or at the
+  /// event, and moves `run` there. Returns the event (see `fly_to_event`) when the step ends on
+  /// one or leaves the altitude bounds, else nothing.
+  template <class StateAt>
   std::optional<std::optional<std::size_t>> finish_step(const Leg& leg, Run& run, SimulationResult& result, double& g,
                                                         double h, std::optional<std::size_t> landing,
-                                                        const State3<double>& next, const Restep& restep) const {
+                                                        const State3<double>& next, const StateAt& state_at) const {
     require_finite(next, run.t + h);
     TrajectorySample end_sample = sample(run.active, run.t + h, next);
     StepEvent first;
@@ -698,7 +707,7 @@ class Simulator {
         const auto distance = [&](double c, const State3<double>& state) {
           return variables(run.active, t + c, state).*field - target;
         };
-        at = find_event(restep, distance, g0, next, g1, leg.options.event_tolerance, event_h);
+        at = find_event(state_at, distance, g0, next, g1, leg.options.event_tolerance, event_h);
       }
       if (event_h < first.h) first = {which, event_h, at};
       return g1;

@@ -46,6 +46,9 @@ struct SimulationResult {
   /// starts it).
   std::vector<std::size_t> phase_event;
   std::vector<std::string> phase_names;
+  /// The evaluations of the equations of motion by each phase's integrator (the dictionary's
+  /// evaluations at samples and event iterates not counted).
+  std::vector<std::size_t> phase_evaluations;
   TrajectorySample final;
   /// Empty when every phase was flown; otherwise why the run stopped early (an altitude bound).
   std::string termination;
