@@ -187,7 +187,8 @@ TEST_CASE("steps that end where the right-hand side changes piece keep the metho
   CHECK(dopri5.stats().rejected >= tracked_rejections + 10);
 }
 
-TEST_CASE("across a change of piece every integrator's steps are contiguous and their dense output exact to tolerance") {
+TEST_CASE(
+    "across a change of piece every integrator's steps are contiguous and their dense output exact to tolerance") {
   // The problem above; each step's dense output at its middle against y(t) = sin t before the
   // jump and sin(1/3) + 2 (sin t - sin(1/3)) after it.
   using Vector2 = Eigen::Matrix<double, 2, 1>;
