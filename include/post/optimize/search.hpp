@@ -1,0 +1,326 @@
+#pragma once
+/// \file
+/// \brief What the search algorithms share: their options, iteration records and result, the
+/// search state in scaled controls, and the linearized constraint correction with its
+/// one-dimensional search on P2 (seed, "Linearized Constraint Correction").
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/optimize/nonlinear_program.hpp"
+#include "post/optimize/sensitivities.hpp"
+
+namespace post {
+
+/// \brief Settings of a search (POST's $SEARCH tolerances).
+struct SearchOptions {
+  std::size_t max_iterations = 50;
+  /// Converged when two successive iteration pairs change the objective by less than this (in
+  /// its unit, after the weight) and the scaled controls by less than `control_tolerance`.
+  double cost_tolerance = 1e-6;
+  double control_tolerance = 1e-6;
+  /// Targeting converges, and optimization steps may be taken, when P2 <= this (1: every
+  /// constraint within its tolerance).
+  double p2_tolerance = 1.0;
+  /// The longest step in scaled controls (the infinity norm of du / scale).
+  double max_step = 1.0;
+  /// The first optimization step in scaled controls, before the Davidon metric has learned a scale.
+  double first_optimization_step = 0.05;
+  std::size_t threads = 1;  ///< threads for the perturbed runs
+
+  void validate() const {
+    if (!(cost_tolerance > 0.0 && control_tolerance > 0.0 && p2_tolerance > 0.0 && max_step > 0.0 &&
+          first_optimization_step > 0.0)) {
+      throw InputError("the search tolerances and step sizes must be positive", "give positive SearchOptions");
+    }
+    if (threads == 0) throw InputError("the search has zero threads", "give at least one thread");
+  }
+};
+
+/// \brief How a search ended. Reaching the iteration limit is a status, not an error.
+enum class SearchStatus {
+  converged,
+  iteration_limit,
+  no_progress,  ///< a one-dimensional search found no better point (see the message)
+  no_effect,    ///< a control moves nothing (a zero sensitivity column)
+  failed,       ///< a run failed where the search cannot go around it (see the message)
+};
+
+inline const char* to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::converged:
+      return "converged";
+    case SearchStatus::iteration_limit:
+      return "iteration_limit";
+    case SearchStatus::no_progress:
+      return "no_progress";
+    case SearchStatus::no_effect:
+      return "no_effect";
+    case SearchStatus::failed:
+      return "failed";
+  }
+  return "?";
+}
+
+/// \brief What kind of step an iteration took.
+enum class StepKind { start, constraint, optimization };
+
+/// \brief One iteration, as POST's iteration summary prints it.
+struct IterationRecord {
+  std::size_t iteration = 0;
+  StepKind kind = StepKind::start;
+  double objective = 0.0;          ///< the objective variable, in its unit (not weighted)
+  double p2 = 0.0;                 ///< seed eq. 38, at the new point
+  std::optional<double> ctha_deg;  ///< seed eq. 39, for optimization steps
+  Eigen::VectorXd controls;
+  Eigen::VectorXd errors;  ///< the weighted constraint errors
+  double step = 0.0;       ///< the scaled length of the step taken (infinity norm)
+  std::size_t runs = 0;    ///< trajectories this iteration cost
+  double cpu_seconds = 0.0;
+};
+
+/// \brief The result of a search: the best point found (the last, unless a later failure).
+struct SearchResult {
+  SearchStatus status = SearchStatus::failed;
+  std::string message;
+  Eigen::VectorXd controls;
+  Evaluation evaluation;
+  double p2 = 0.0;
+  std::optional<double> ctha_deg;
+  std::vector<IterationRecord> iterations;
+  std::size_t trajectory_runs = 0;
+};
+
+/// \brief The state of a search in scaled controls z = u / scale, with the model's sensitivities,
+/// the constraint correction, and the bookkeeping of records and runs.
+template <class Policy, OptimizationModel Model>
+class Search {
+ public:
+  using Nominal = typename Model::Nominal;
+
+  Search(const Model& model, const SearchOptions& options, const Policy& policy = {})
+      : model_(model), options_(options), policy_(policy), sign_(model.objective_weight()) {
+    options_.validate();
+    scale_ = model.scales();
+    perturbation_ = model.perturbations();
+    for (const ConstraintSpec& spec : model.constraints())
+      spec.validate();
+    const auto m = static_cast<Eigen::Index>(model.control_count());
+    if (scale_.size() != m || perturbation_.size() != m || model.initial().size() != m) {
+      throw InputError("the controls' initial values, perturbations and scales differ in number",
+                       "give each control one of each");
+    }
+    if (!(scale_.array() > 0.0).all() || !scale_.allFinite()) {
+      throw InputError("a control's scale is not positive", "give each control a positive scale");
+    }
+    const auto start = Clock::now();
+    auto first = try_evaluate(model.initial());
+    if (!first) {
+      throw DomainError("the initial guess gives no trajectory: " + failure_, "start from controls that fly");
+    }
+    adopt(*make_trial(model.initial().cwiseQuotient(scale_), std::move(*first)));
+    result_.status = SearchStatus::iteration_limit;
+    record(StepKind::start, 0.0, std::nullopt, 1, seconds_since(start));
+  }
+
+  const Model& model() const { return model_; }
+  const SearchOptions& options() const { return options_; }
+  const Eigen::VectorXd& z() const { return z_; }
+  double p2() const { return p2_; }
+  /// The objective times its weight: what the search minimizes.
+  double cost() const { return sign_ * current_.evaluation.objective; }
+  const Eigen::VectorXd& constraints() const { return c_; }
+  const std::vector<ConstraintSpec>& specs() const { return model_.constraints(); }
+  std::size_t iteration() const { return result_.iterations.size(); }
+
+  /// The scaled sensitivities at the current point: the gradient of the cost and the Jacobian
+  /// of the normalized constraints, both in scaled controls. Empty when a perturbed run failed
+  /// or a control moves nothing (the result says which).
+  struct Scaled {
+    Eigen::VectorXd gradient;
+    Eigen::MatrixXd jacobian;
+  };
+  std::optional<Scaled> sensitivities(std::size_t& runs) {
+    Sensitivities s;
+    try {
+      s = post::sensitivities<Policy>(model_, current_, u(z_), perturbation_, options_.threads, policy_);
+    } catch (const Error& error) {
+      finish(SearchStatus::failed, std::string("a perturbed run failed: ") + error.what());
+      return std::nullopt;
+    }
+    runs += s.runs;
+    result_.trajectory_runs += s.runs;
+    perturbation_ = s.next_perturbations;
+    Scaled scaled{sign_ * s.gradient.cwiseProduct(scale_), s.jacobian * scale_.asDiagonal()};
+    const std::vector<ConstraintSpec>& specs = model_.constraints();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const double factor = (specs[i].relation == Relation::at_most ? -1.0 : 1.0) / specs[i].tolerance;
+      scaled.jacobian.row(static_cast<Eigen::Index>(i)) *= factor;
+    }
+    for (Eigen::Index j = 0; j < scaled.gradient.size(); ++j) {
+      if (scaled.gradient[j] == 0.0 && (scaled.jacobian.rows() == 0 || scaled.jacobian.col(j).isZero(0.0))) {
+        finish(SearchStatus::no_effect, "control " + model_.control_name(static_cast<std::size_t>(j)) +
+                                            " changes neither the objective nor any constraint; remove it, or "
+                                            "check that it acts on the trajectory");
+        return std::nullopt;
+      }
+    }
+    return scaled;
+  }
+
+  /// The linearized constraint correction from the current point: the minimum-norm step that
+  /// zeroes the violated constraints' linearization (least squares when they cannot all be met),
+  /// then a one-dimensional minimization of P2 along it. Returns false when no trial lowers P2.
+  bool correct_constraints(const Scaled& d, std::size_t& runs, double& step) {
+    std::vector<Eigen::Index> violated;
+    for (std::size_t i = 0; i < specs().size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      if (specs()[i].relation == Relation::equal || c_[k] < 0.0) violated.push_back(k);
+    }
+    step = 0.0;
+    if (violated.empty()) return true;
+    const Eigen::MatrixXd a = d.jacobian(violated, Eigen::all);
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(a);
+    decomposition.setThreshold(kRankThreshold);
+    const Eigen::VectorXd correction = -decomposition.solve(Eigen::VectorXd(c_(violated)));
+    const Eigen::VectorXd direction = limited(correction);
+    // P2 along the ray, as if the constraints were linear: p2 (1 - alpha)^2 plus curvature.
+    const double p2_0 = p2_;
+    auto best = trial(direction, 1.0, runs);
+    double best_alpha = 1.0;
+    if (!(best && best->p2 <= 0.25 * p2_0)) {
+      const double p2_1 = best ? best->p2 : std::numeric_limits<double>::infinity();
+      double alpha = std::isfinite(p2_1) ? std::clamp(p2_0 / (p2_1 + p2_0), 0.05, 0.9) : 0.5;
+      for (int attempt = 0; attempt < 5; ++attempt, alpha *= 0.5) {
+        auto candidate = trial(direction, alpha, runs);
+        if (candidate && (!best || candidate->p2 < best->p2)) {
+          best = std::move(candidate);
+          best_alpha = alpha;
+        }
+        if (best && best->p2 < p2_0) break;
+      }
+    }
+    if (!best || !(best->p2 < p2_0)) return false;
+    step = best_alpha * direction.lpNorm<Eigen::Infinity>();
+    adopt(std::move(*best));
+    return true;
+  }
+
+  /// The evaluated point `z + alpha direction`, or none when its run failed or is not finite.
+  struct Trial {
+    Eigen::VectorXd z;
+    Nominal nominal;
+    Eigen::VectorXd c;
+    double p2;
+    double cost;
+  };
+  std::optional<Trial> trial(const Eigen::VectorXd& direction, double alpha, std::size_t& runs) {
+    ++runs;
+    ++result_.trajectory_runs;
+    const Eigen::VectorXd z = z_ + alpha * direction;
+    auto nominal = try_evaluate(u(z));
+    if (!nominal) return std::nullopt;
+    return make_trial(z, std::move(*nominal));
+  }
+
+  /// Moves the search to `t`.
+  void adopt(Trial t) {
+    z_ = std::move(t.z);
+    current_ = std::move(t.nominal);
+    c_ = std::move(t.c);
+    p2_ = t.p2;
+  }
+
+  /// `step` shortened to the longest step allowed.
+  Eigen::VectorXd limited(const Eigen::VectorXd& step) const {
+    const double length = step.lpNorm<Eigen::Infinity>();
+    return length > options_.max_step ? Eigen::VectorXd(step * (options_.max_step / length)) : step;
+  }
+
+  void record(StepKind kind, double step, std::optional<double> ctha, std::size_t runs, double cpu_seconds) {
+    IterationRecord r;
+    r.iteration = result_.iterations.size();
+    r.kind = kind;
+    r.objective = current_.evaluation.objective;
+    r.p2 = p2_;
+    r.ctha_deg = ctha;
+    r.controls = u(z_);
+    r.errors = weighted_errors(specs(), c_);
+    r.step = step;
+    r.runs = runs;
+    r.cpu_seconds = cpu_seconds;
+    result_.iterations.push_back(std::move(r));
+    if (ctha) result_.ctha_deg = ctha;
+  }
+
+  void finish(SearchStatus status, std::string message) {
+    result_.status = status;
+    result_.message = std::move(message);
+  }
+  bool finished() const { return result_.status != SearchStatus::iteration_limit; }
+
+  SearchResult result() const {
+    SearchResult r = result_;
+    r.controls = u(z_);
+    r.evaluation = current_.evaluation;
+    r.p2 = p2_;
+    if (r.status == SearchStatus::iteration_limit && r.message.empty()) {
+      r.message = "reached the iteration limit of " + std::to_string(options_.max_iterations);
+    }
+    return r;
+  }
+
+  /// Singular values below this fraction of the largest count as zero in the corrections and
+  /// projections: finite differences are not more accurate than about sqrt(eps).
+  static constexpr double kRankThreshold = 1e-8;
+
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  Eigen::VectorXd u(const Eigen::VectorXd& z) const { return z.cwiseProduct(scale_); }
+
+ private:
+  std::optional<Nominal> try_evaluate(const Eigen::VectorXd& u) {
+    try {
+      Nominal nominal = model_.evaluate(u);
+      if (!std::isfinite(nominal.evaluation.objective) || !nominal.evaluation.dependent.allFinite()) {
+        failure_ = "the objective or a dependent variable is not finite";
+        return std::nullopt;
+      }
+      return nominal;
+    } catch (const Error& error) {
+      failure_ = error.what();
+      return std::nullopt;
+    }
+  }
+
+  std::optional<Trial> make_trial(const Eigen::VectorXd& z, Nominal nominal) const {
+    Eigen::VectorXd c = normalized_constraints(specs(), nominal.evaluation.dependent);
+    const double p2 = weighted_errors(specs(), c).squaredNorm();
+    const double cost = sign_ * nominal.evaluation.objective;
+    return Trial{z, std::move(nominal), std::move(c), p2, cost};
+  }
+
+  const Model& model_;
+  SearchOptions options_;
+  Policy policy_;
+  double sign_;
+  Eigen::VectorXd scale_, perturbation_, z_, c_;
+  Nominal current_;
+  double p2_ = 0.0;
+  std::string failure_;
+  SearchResult result_;
+};
+
+}  // namespace post

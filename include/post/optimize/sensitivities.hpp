@@ -1,0 +1,170 @@
+#pragma once
+/// \file
+/// \brief Finite-difference sensitivities of the objective and dependent variables to the
+/// controls (seed, "Computer Precision"): forward or symmetric differences as a static policy,
+/// and automatic perturbation sizing. Perturbed runs go through the model's
+/// `evaluate_perturbed`, which may restart from where the control first acts.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/optimize/nonlinear_program.hpp"
+#include "post/optimize/parallel_for.hpp"
+
+namespace post {
+
+/// \brief What the optimizers evaluate. The controls: their number, names, initial values,
+/// perturbations and scales (the search works in u / scale). The objective's weight: the search
+/// minimizes weight times the objective (negative to maximize). The constraints. `evaluate(u)`
+/// gives a nominal (its `evaluation` and whatever it caches for perturbed runs), and
+/// `evaluate_perturbed(nominal, u, j)` the evaluation at `u`, which differs from the nominal's
+/// controls in control `j` only. Both are const and safe to call from several threads.
+template <class M>
+concept OptimizationModel = requires(const M& model, const Eigen::VectorXd& u, const typename M::Nominal& nominal) {
+  { model.control_count() } -> std::convertible_to<std::size_t>;
+  { model.control_name(std::size_t{}) } -> std::convertible_to<std::string>;
+  { model.initial() } -> std::convertible_to<Eigen::VectorXd>;
+  { model.perturbations() } -> std::convertible_to<Eigen::VectorXd>;
+  { model.scales() } -> std::convertible_to<Eigen::VectorXd>;
+  { model.objective_weight() } -> std::convertible_to<double>;
+  { model.constraints() } -> std::convertible_to<const std::vector<ConstraintSpec>&>;
+  { model.evaluate(u) } -> std::same_as<typename M::Nominal>;
+  { nominal.evaluation } -> std::convertible_to<const Evaluation&>;
+  { model.evaluate_perturbed(nominal, u, std::size_t{}) } -> std::same_as<Evaluation>;
+};
+
+/// \brief dF/du and dy/du at a point, the perturbations to use next time, and the runs spent.
+struct Sensitivities {
+  Eigen::VectorXd gradient;  ///< of the objective (in the sense minimized)
+  Eigen::MatrixXd jacobian;  ///< of the dependent variables, one row per constraint
+  Eigen::VectorXd next_perturbations;
+  std::size_t runs = 0;
+};
+
+/// \brief (f(u + du) - f(u)) / du: one perturbed run per control, first-order accurate.
+struct ForwardDifference {
+  static constexpr std::size_t runs_per_control = 1;
+};
+
+/// \brief (f(u + du) - f(u - du)) / (2 du): two perturbed runs per control, second-order accurate.
+struct SymmetricDifference {
+  static constexpr std::size_t runs_per_control = 2;
+};
+
+/// \brief Forward differences with the perturbation sized automatically. A perturbation's move
+/// is the largest change it makes in a dependent variable, in that variable's tolerances, or in
+/// the objective, in units of `objective_unit` times the objective. A column whose move is below
+/// `too_small` (rounding dominates) or above `too_large` (curvature dominates) looks inaccurate:
+/// its run is repeated with the sign changed and the column becomes a symmetric difference. The
+/// perturbation for the next evaluation is scaled toward a move of `target` (within a factor of
+/// 10 per evaluation).
+struct AutomaticDifference {
+  static constexpr std::size_t runs_per_control = 1;
+  double too_small = 1e-3;
+  double too_large = 10.0;
+  double target = 0.1;
+  double objective_unit = 1e-6;
+};
+
+namespace detail {
+
+/// The move of a perturbed evaluation from the nominal (see `AutomaticDifference`).
+inline double move_of(const std::vector<ConstraintSpec>& specs, const Evaluation& nominal, const Evaluation& perturbed,
+                      double objective_unit) {
+  double move = std::abs(perturbed.objective - nominal.objective) /
+                (objective_unit * std::max(std::abs(nominal.objective), std::numeric_limits<double>::min()));
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    move = std::max(move, std::abs(perturbed.dependent[k] - nominal.dependent[k]) / specs[i].tolerance);
+  }
+  return move;
+}
+
+inline void require_finite(const Evaluation& e, std::size_t control) {
+  if (!std::isfinite(e.objective) || !e.dependent.allFinite()) {
+    throw DomainError("a perturbed run of control " + std::to_string(control + 1) +
+                          " gave a non-finite objective or dependent variable",
+                      "shorten that control's perturbation");
+  }
+}
+
+}  // namespace detail
+
+/// \brief The sensitivities at `nominal` (the model's evaluation at `u`) by the difference
+/// policy `Policy`, with perturbations `du` (in the controls' units), on `threads` threads.
+template <class Policy = ForwardDifference, OptimizationModel Model>
+Sensitivities sensitivities(const Model& model, const typename Model::Nominal& nominal, const Eigen::VectorXd& u,
+                            const Eigen::VectorXd& du, std::size_t threads = 1, const Policy& policy = {}) {
+  const std::size_t m = model.control_count();
+  const std::vector<ConstraintSpec>& specs = model.constraints();
+  const auto n = static_cast<Eigen::Index>(specs.size());
+  for (std::size_t j = 0; j < m; ++j) {
+    if (!(du[static_cast<Eigen::Index>(j)] != 0.0) || !std::isfinite(du[static_cast<Eigen::Index>(j)])) {
+      throw InputError("the perturbation of control " + std::to_string(j + 1) + " is zero or not finite",
+                       "give each control a non-zero perturbation");
+    }
+  }
+  constexpr std::size_t per = Policy::runs_per_control;
+  std::vector<Evaluation> runs(m * per);
+  parallel_for(m * per, threads, [&](std::size_t task) {
+    const std::size_t j = task / per;
+    Eigen::VectorXd shifted = u;
+    shifted[static_cast<Eigen::Index>(j)] += (task % per == 0 ? 1.0 : -1.0) * du[static_cast<Eigen::Index>(j)];
+    runs[task] = model.evaluate_perturbed(nominal, shifted, j);
+    detail::require_finite(runs[task], j);
+  });
+  Sensitivities s;
+  s.gradient.resize(static_cast<Eigen::Index>(m));
+  s.jacobian.resize(n, static_cast<Eigen::Index>(m));
+  s.next_perturbations = du;
+  s.runs = m * per;
+  const Evaluation& base = nominal.evaluation;
+  const auto set_column = [&](std::size_t j, const Evaluation& plus, const Evaluation* minus) {
+    const auto k = static_cast<Eigen::Index>(j);
+    if (minus) {
+      s.gradient[k] = (plus.objective - minus->objective) / (2.0 * du[k]);
+      s.jacobian.col(k) = (plus.dependent - minus->dependent) / (2.0 * du[k]);
+    } else {
+      s.gradient[k] = (plus.objective - base.objective) / du[k];
+      s.jacobian.col(k) = (plus.dependent - base.dependent) / du[k];
+    }
+  };
+  if constexpr (std::same_as<Policy, AutomaticDifference>) {
+    std::vector<double> moves(m);
+    std::vector<std::size_t> inaccurate;
+    for (std::size_t j = 0; j < m; ++j) {
+      moves[j] = detail::move_of(specs, base, runs[j], policy.objective_unit);
+      if (moves[j] < policy.too_small || moves[j] > policy.too_large) inaccurate.push_back(j);
+    }
+    std::vector<Evaluation> reversed(inaccurate.size());
+    parallel_for(inaccurate.size(), threads, [&](std::size_t task) {
+      const std::size_t j = inaccurate[task];
+      Eigen::VectorXd shifted = u;
+      shifted[static_cast<Eigen::Index>(j)] -= du[static_cast<Eigen::Index>(j)];
+      reversed[task] = model.evaluate_perturbed(nominal, shifted, j);
+      detail::require_finite(reversed[task], j);
+    });
+    s.runs += inaccurate.size();
+    for (std::size_t j = 0, r = 0; j < m; ++j) {
+      const bool reverse = r < inaccurate.size() && inaccurate[r] == j;
+      set_column(j, runs[j], reverse ? &reversed[r++] : nullptr);
+      if (moves[j] > 0.0) {
+        s.next_perturbations[static_cast<Eigen::Index>(j)] *= std::clamp(policy.target / moves[j], 0.1, 10.0);
+      }
+    }
+  } else {
+    for (std::size_t j = 0; j < m; ++j)
+      set_column(j, runs[j * per], per == 2 ? &runs[j * per + 1] : nullptr);
+  }
+  return s;
+}
+
+}  // namespace post

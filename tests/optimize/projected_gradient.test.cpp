@@ -1,0 +1,148 @@
+// The accelerated projected gradient method and Newton-Raphson on published test problems:
+// Rosenbrock's function and problems of W. Hock and K. Schittkowski, Test Examples for Nonlinear
+// Programming Codes (Lecture Notes in Economics and Mathematical Systems 187, Springer, 1981),
+// whose optima are quoted there.
+
+#include <post/optimize/function_model.hpp>
+#include <post/optimize/newton_raphson.hpp>
+#include <post/optimize/projected_gradient.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+namespace {
+
+using Vector = Eigen::VectorXd;
+
+Vector vector(std::initializer_list<double> values) {
+  Vector v(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values)
+    v[i++] = x;
+  return v;
+}
+
+post::ConstraintSpec at_least(std::string name, double value, double tolerance = 1e-6) {
+  return {std::move(name), post::Relation::at_least, value, tolerance};
+}
+post::ConstraintSpec at_most(std::string name, double value, double tolerance = 1e-6) {
+  return {std::move(name), post::Relation::at_most, value, tolerance};
+}
+post::ConstraintSpec equal(std::string name, double value, double tolerance = 1e-6) {
+  return {std::move(name), post::Relation::equal, value, tolerance};
+}
+
+post::SearchOptions tight(std::size_t iterations = 200) {
+  post::SearchOptions options;
+  options.max_iterations = iterations;
+  options.cost_tolerance = 1e-10;
+  options.control_tolerance = 1e-8;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("unconstrained, the method is Davidon's: Rosenbrock's function from (-1.2, 1) to (1, 1)") {
+  const auto rosenbrock = [](const Vector& x) {
+    return post::Evaluation{100.0 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1.0 - x[0], 2), Vector(0)};
+  };
+  const post::FunctionModel model(rosenbrock, vector({-1.2, 1.0}), {});
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, tight());
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.controls[0] - 1.0) < 1e-4);
+  CHECK(std::abs(result.controls[1] - 1.0) < 1e-4);
+  CHECK(result.evaluation.objective < 1e-8);
+}
+
+TEST_CASE("HS6: an equality constraint, optimum (1, 1)") {
+  // min (1 - x1)^2 s.t. 10 (x2 - x1^2) = 0, from (-1.2, 1).
+  const auto hs6 = [](const Vector& x) {
+    return post::Evaluation{std::pow(1.0 - x[0], 2), vector({10.0 * (x[1] - x[0] * x[0])})};
+  };
+  const post::FunctionModel model(hs6, vector({-1.2, 1.0}), {equal("c", 0.0)});
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, tight());
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.controls[0] - 1.0) < 1e-4);
+  CHECK(std::abs(result.controls[1] - 1.0) < 2e-4);
+  CHECK(result.p2 <= 1.0);
+}
+
+TEST_CASE("HS71: an equality, an inequality and bounds, optimum f = 17.0140173") {
+  // min x1 x4 (x1 + x2 + x3) + x3 s.t. x1 x2 x3 x4 >= 25, sum x_i^2 = 40, 1 <= x_i <= 5.
+  const auto hs71 = [](const Vector& x) {
+    Vector y(10);
+    y << x[0] * x[1] * x[2] * x[3], x.squaredNorm(), x[0], x[1], x[2], x[3], x[0], x[1], x[2], x[3];
+    return post::Evaluation{x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2], y};
+  };
+  std::vector<post::ConstraintSpec> constraints{at_least("product", 25.0), equal("sum of squares", 40.0)};
+  for (const char* name : {"x1 >= 1", "x2 >= 1", "x3 >= 1", "x4 >= 1"})
+    constraints.push_back(at_least(name, 1.0));
+  for (const char* name : {"x1 <= 5", "x2 <= 5", "x3 <= 5", "x4 <= 5"})
+    constraints.push_back(at_most(name, 5.0));
+  const post::FunctionModel model(hs71, vector({1.0, 5.0, 5.0, 1.0}), constraints);
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, tight());
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.evaluation.objective - 17.0140173) < 1e-5);
+  const Vector expected = vector({1.0, 4.7429994, 3.8211503, 1.3794082});
+  CHECK((result.controls - expected).lpNorm<Eigen::Infinity>() < 1e-3);
+  CHECK(result.p2 <= 1.0);
+  // The cost gradient is not zero there, and CTHA (seed eq. 39) has reached 90 deg.
+  REQUIRE(result.ctha_deg);
+  CHECK(std::abs(*result.ctha_deg - 90.0) < 1e-3);
+}
+
+TEST_CASE("HS35: inequalities only, from an interior start, optimum (4/3, 7/9, 4/9)") {
+  const auto hs35 = [](const Vector& x) {
+    const double f = 9.0 - 8.0 * x[0] - 6.0 * x[1] - 4.0 * x[2] + 2.0 * x[0] * x[0] + 2.0 * x[1] * x[1] + x[2] * x[2] +
+                     2.0 * x[0] * x[1] + 2.0 * x[0] * x[2];
+    return post::Evaluation{f, vector({x[0] + x[1] + 2.0 * x[2], x[0], x[1], x[2]})};
+  };
+  const post::FunctionModel model(hs35, vector({0.5, 0.5, 0.5}),
+                                  {at_most("sum", 3.0), at_least("x1", 0.0), at_least("x2", 0.0), at_least("x3", 0.0)});
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, tight());
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.evaluation.objective - 1.0 / 9.0) < 1e-6);
+  CHECK((result.controls - vector({4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0})).lpNorm<Eigen::Infinity>() < 1e-3);
+}
+
+TEST_CASE("HS21: an infeasible start is corrected, then an inequality stays active, optimum -99.96") {
+  // min 0.01 x1^2 + x2^2 - 100 s.t. 10 x1 - x2 >= 10, 2 <= x1 <= 50, -50 <= x2 <= 50, from (-1, -1).
+  const auto hs21 = [](const Vector& x) {
+    return post::Evaluation{0.01 * x[0] * x[0] + x[1] * x[1] - 100.0,
+                            vector({10.0 * x[0] - x[1], x[0], x[0], x[1], x[1]})};
+  };
+  const post::FunctionModel model(hs21, vector({-1.0, -1.0}),
+                                  {at_least("c", 10.0), at_least("x1 >= 2", 2.0), at_most("x1 <= 50", 50.0),
+                                   at_least("x2 >= -50", -50.0), at_most("x2 <= 50", 50.0)});
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, tight());
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.evaluation.objective + 99.96) < 1e-6);
+  CHECK((result.controls - vector({2.0, 0.0})).lpNorm<Eigen::Infinity>() < 1e-4);
+}
+
+TEST_CASE("Newton-Raphson converges quadratically on a smooth square system") {
+  // x^2 + y^2 = 4, x y = 1: the root near (1.93, 0.52).
+  const auto system = [](const Vector& x) {
+    return post::Evaluation{0.0, vector({x[0] * x[0] + x[1] * x[1], x[0] * x[1]})};
+  };
+  const post::FunctionModel model(system, vector({2.0, 0.3}),
+                                  {equal("radius", 4.0, 1e-13), equal("product", 1.0, 1e-13)});
+  std::vector<double> errors;
+  const auto result = post::newton_raphson<post::SymmetricDifference>(
+      model, tight(20), [&](const post::IterationRecord& r) { errors.push_back(std::sqrt(r.p2) * 1e-13); });
+  CHECK(result.status == post::SearchStatus::converged);
+  const double x = std::sqrt(2.0 + std::sqrt(3.0)), y = 1.0 / x;
+  CHECK(std::abs(result.controls[0] - x) < 1e-12);
+  CHECK(std::abs(result.controls[1] - y) < 1e-12);
+  // Each error about the square of the one before, once close (until rounding).
+  bool quadratic = false;
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    if (errors[i - 1] < 1e-2 && errors[i - 1] > 1e-7) {
+      CHECK(errors[i] < 10.0 * errors[i - 1] * errors[i - 1]);
+      quadratic = true;
+    }
+  }
+  CHECK(quadratic);
+}
