@@ -8,6 +8,20 @@ target_link_libraries(planet_ratios PRIVATE post::post post_project_options)
 add_executable(simulator_ratios simulator_ratios.cpp)
 target_link_libraries(simulator_ratios PRIVATE post::post post_project_options)
 
+# The optimizer on Example 1; NLopt's SLSQP (Debian libnlopt-cxx-dev) is its peer when found.
+find_library(POST_NLOPT_LIBRARY nlopt)
+find_path(POST_NLOPT_INCLUDE nlopt.hpp)
+add_executable(optimizer_ratios optimizer_ratios.cpp)
+target_link_libraries(optimizer_ratios PRIVATE post::post post_project_options)
+if(POST_NLOPT_LIBRARY AND POST_NLOPT_INCLUDE)
+  target_link_libraries(optimizer_ratios PRIVATE ${POST_NLOPT_LIBRARY})
+  target_include_directories(optimizer_ratios SYSTEM PRIVATE ${POST_NLOPT_INCLUDE})
+  target_compile_definitions(optimizer_ratios PRIVATE POST_HAVE_NLOPT=1)
+else()
+  message(STATUS "post: NLopt not found (libnlopt-cxx-dev); optimizer_ratios runs without SLSQP")
+  target_compile_definitions(optimizer_ratios PRIVATE POST_HAVE_NLOPT=0)
+endif()
+
 if(benchmark_FOUND)
   add_executable(planet_costs planet_costs.cpp)
   target_link_libraries(planet_costs PRIVATE post::post post_project_options benchmark::benchmark)
@@ -22,8 +36,9 @@ if(POST_BUILD_TESTS)
   add_test(NAME benchmark_simulator_ratios_quick COMMAND simulator_ratios --quick)
   add_test(NAME benchmark_integrators_quick COMMAND integrators --quick --output-dir
                                                     ${CMAKE_CURRENT_BINARY_DIR}/integrators_output)
+  add_test(NAME benchmark_optimizer_ratios_quick COMMAND optimizer_ratios --quick)
   set_tests_properties(benchmark_planet_ratios_quick benchmark_simulator_ratios_quick benchmark_integrators_quick
-                       PROPERTIES FAIL_REGULAR_EXPRESSION "COUNT [^\n]* status=FAIL")
+                       benchmark_optimizer_ratios_quick PROPERTIES FAIL_REGULAR_EXPRESSION "COUNT [^\n]* status=FAIL")
 endif()
 
 # The integrator work-precision suite; CVODE (Debian libsundials-dev) is a peer when found.

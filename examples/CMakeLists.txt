@@ -1,5 +1,5 @@
 # One program per capability; each writes its results (CSV/JSON) and a plot.
-foreach(example atmosphere_profile sample_ascent)
+foreach(example atmosphere_profile sample_ascent ascent_optimization)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post::post post_project_options)
 endforeach()
@@ -18,4 +18,12 @@ if(POST_BUILD_TESTS)
   set_tests_properties(example_atmosphere_profile_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*patrick1963.csv")
   add_test(NAME example_sample_ascent_json COMMAND sample_ascent --json)
   set_tests_properties(example_sample_ascent_json PROPERTIES PASS_REGULAR_EXPRESSION "\"burnout\": {\"time_s\"")
+  add_test(NAME example_ascent_optimization_json COMMAND ascent_optimization --json)
+  set_tests_properties(example_ascent_optimization_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"status\": \"converged\", \"iterations\": [0-9]+, \"trajectory_runs\"")
+  add_test(NAME example_ascent_optimization_files
+    COMMAND ascent_optimization --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_optimization_output --threads 2)
+  set_tests_properties(example_ascent_optimization_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*profile.csv")
+  add_test(NAME example_ascent_optimization_bad_threads COMMAND ascent_optimization --threads two)
+  set_tests_properties(example_ascent_optimization_bad_threads PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -1,14 +1,55 @@
 #pragma once
-// What the examples share to write their results: the shortest round-trip decimal of a double
-// for JSON, and drawing a gnuplot script into a PNG inside the output folder.
+// What the examples share: their command line (--json, --output-dir, --help and their own
+// options), the shortest round-trip decimal of a double for JSON, and drawing a gnuplot script
+// into a PNG inside the output folder.
 
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 namespace example {
+
+/// What every example's command line gives.
+struct CommandLine {
+  bool json = false;
+  std::filesystem::path folder;
+};
+
+/// Parses `--json`, `--output-dir DIR` and `--help` (which prints `usage`), passing any other
+/// argument to `option(argument, next)`, which consumes the value `next()` returns and says
+/// whether it knew the argument. Returns the exit status when the program should stop: 0 after
+/// --help, 2 for a bad argument.
+template <class Option>
+std::optional<int> parse(int argc, char** argv, const std::string& program, const std::string& usage, CommandLine& line,
+                         const Option& option) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::optional<std::string> {
+      if (i + 1 >= argc) return std::nullopt;
+      return std::string(argv[++i]);
+    };
+    if (a == "--json") {
+      line.json = true;
+    } else if (a == "--output-dir") {
+      const auto dir = next();
+      if (!dir) {
+        std::cerr << program << ": --output-dir needs a folder\n";
+        return 2;
+      }
+      line.folder = *dir;
+    } else if (a == "--help" || a == "-h") {
+      std::cout << usage;
+      return 0;
+    } else if (!option(a, next)) {
+      std::cerr << program << ": unexpected argument '" << a << "'\nRun " << program << " --help for usage.\n";
+      return 2;
+    }
+  }
+  return std::nullopt;
+}
 
 /// The shortest decimal that reads back as the same double.
 inline std::string shortest(double value) {

@@ -97,27 +97,17 @@ int write_outputs(const post::SimulationResult& result, const std::filesystem::p
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool json = false;
-  std::filesystem::path folder = "sample_ascent_output";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--json") {
-      json = true;
-    } else if (a == "--output-dir" && i + 1 < argc) {
-      folder = argv[++i];
-    } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: sample_ascent [--output-dir DIR] | --json\n"
-                   "Flies POST's sample ascent; writes DIR/profile.csv and DIR/sample_ascent.png\n"
-                   "(DIR defaults to sample_ascent_output), or prints the events and burnout as JSON.\n";
-      return 0;
-    } else {
-      std::cerr << "sample_ascent: unexpected argument '" << a << "'\nRun sample_ascent --help for usage.\n";
-      return 2;
-    }
-  }
+  example::CommandLine line{.folder = "sample_ascent_output"};
+  const auto stop =
+      example::parse(argc, argv, "sample_ascent",
+                     "usage: sample_ascent [--output-dir DIR] | --json\n"
+                     "Flies POST's sample ascent; writes DIR/profile.csv and DIR/sample_ascent.png\n"
+                     "(DIR defaults to sample_ascent_output), or prints the events and burnout as JSON.\n",
+                     line, [](const std::string&, const auto&) { return false; });
+  if (stop) return *stop;
   try {
     const auto result = sample_ascent::simulator().run(sample_ascent::phases());
-    if (json) {
+    if (line.json) {
       print_json(result);
       return 0;
     }
@@ -135,7 +125,7 @@ int main(int argc, char** argv) {
         "weight %.1f lb\n",
         b.time, english(b.altitude, Dimension::length), english(b.inertial_speed, Dimension::speed),
         b.inertial_flight_path_angle * kDegreesPerRadian, english(b.weight, Dimension::weight));
-    return write_outputs(result, folder);
+    return write_outputs(result, line.folder);
   } catch (const std::exception& error) {
     std::cerr << "sample_ascent: " << error.what() << '\n';
     return 1;

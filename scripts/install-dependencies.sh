@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages post needs to build, test, benchmark and plot, skipping those
 # already installed. Run as root (or with sudo). Safe to run again. With --peers it also installs
-# SUNDIALS (libsundials-dev, large: it brings MPI and PETSc), the CVODE peer of the integrator
-# benchmark suite.
+# the benchmarks' peers: SUNDIALS (libsundials-dev, large: it brings MPI and PETSc), the CVODE
+# peer of the integrator suite, and NLopt (libnlopt-cxx-dev), the SLSQP peer of the optimizer.
 set -euo pipefail
 
 packages=(
@@ -14,7 +14,8 @@ packages=(
   gnuplot-nox             # the examples' plots
 )
 if [[ "${1:-}" == "--peers" ]]; then
-  packages+=(libsundials-dev)  # CVODE, a peer in benchmarks/integrators
+  packages+=(libsundials-dev)   # CVODE, a peer in benchmarks/integrators
+  packages+=(libnlopt-cxx-dev)  # SLSQP, a peer in benchmarks/optimizer_ratios
 fi
 
 missing=()

@@ -6,3 +6,4 @@
 #include "post/planet.hpp"
 #include "post/trajectory.hpp"
 #include "post/io.hpp"
+#include "post/optimize.hpp"

@@ -146,3 +146,27 @@ TEST_CASE("Newton-Raphson converges quadratically on a smooth square system") {
   }
   CHECK(quadratic);
 }
+
+TEST_CASE("a control that moves nothing is named, and the search stops at the best point") {
+  const auto f = [](const Vector& x) { return post::Evaluation{std::pow(x[0] - 2.0, 2), Vector(0)}; };
+  const post::FunctionModel model(f, vector({0.0, 1.0}), {});
+  const auto result = post::projected_gradient(model, tight());
+  CHECK(result.status == post::SearchStatus::no_effect);
+  CHECK(result.message.find("control 2") != std::string::npos);
+  CHECK(result.controls == vector({0.0, 1.0}));
+}
+
+TEST_CASE("a trial that gives NaN is stepped around; a NaN start is refused with a clear error") {
+  // The objective is NaN for x < 0.5; the minimum of (x - 1)^2 lies beyond.
+  const auto f = [](const Vector& x) {
+    return post::Evaluation{x[0] < 0.5 ? std::nan("") : std::pow(x[0] - 1.0, 2), Vector(0)};
+  };
+  const post::FunctionModel model(f, vector({3.0}), {});
+  auto options = tight();
+  options.max_step = 10.0;
+  const auto result = post::projected_gradient<post::SymmetricDifference>(model, options);
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.controls[0] - 1.0) < 1e-4);
+  const post::FunctionModel bad(f, vector({0.0}), {});
+  CHECK_THROWS_WITH_AS(post::projected_gradient(bad), doctest::Contains("not finite"), post::DomainError);
+}

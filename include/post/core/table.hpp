@@ -104,6 +104,17 @@ requires(N <= 3) class Table {
   const std::vector<T>& values() const { return values_; }
   const TableOptions<T>& options() const { return options_; }
   const T& multiplier() const { return options_.multiplier; }
+  /// \brief Sets the value at flat index `index` (the last axis fastest), as a control of the
+  /// optimizer does.
+  void set_value(std::size_t index, const T& value) {
+    if (index >= values_.size()) {
+      throw InputError(
+          "the table has no value " + std::to_string(index) + " (it has " + std::to_string(values_.size()) + ")",
+          "give an index below the number of values");
+    }
+    require_finite(value, "a value");
+    values_[index] = value;
+  }
   /// \brief Sets the multiplier (POST lets input or the optimizer change it).
   void set_multiplier(const T& multiplier) {
     require_finite(multiplier, "the multiplier");

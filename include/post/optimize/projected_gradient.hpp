@@ -131,7 +131,7 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
       metric_learned = false;
     } else {
       const Eigen::VectorXd dz = projection * (search.z() - previous_z);
-      const Eigen::VectorXd dg = projected - previous_projected;
+      const Eigen::VectorXd dg = projection * (projected - previous_projected);
       const double dz_dg = dz.dot(dg);
       const Eigen::VectorXd h_dg = metric * dg;
       const double dg_h_dg = dg.dot(h_dg);

@@ -37,12 +37,13 @@ struct SearchOptions {
   double first_optimization_step = 0.05;
   std::size_t threads = 1;  ///< threads for the perturbed runs
 
-  void validate() const {
+  const SearchOptions& validate() const {
     if (!(cost_tolerance > 0.0 && control_tolerance > 0.0 && p2_tolerance > 0.0 && max_step > 0.0 &&
           first_optimization_step > 0.0)) {
       throw InputError("the search tolerances and step sizes must be positive", "give positive SearchOptions");
     }
     if (threads == 0) throw InputError("the search has zero threads", "give at least one thread");
+    return *this;
   }
 };
 
@@ -108,8 +109,11 @@ class Search {
   using Nominal = typename Model::Nominal;
 
   Search(const Model& model, const SearchOptions& options, const Policy& policy = {})
-      : model_(model), options_(options), policy_(policy), sign_(model.objective_weight()) {
-    options_.validate();
+      : model_(model),
+        options_(options.validate()),
+        policy_(policy),
+        sign_(model.objective_weight()),
+        pool_(options.threads) {
     scale_ = model.scales();
     perturbation_ = model.perturbations();
     for (const ConstraintSpec& spec : model.constraints())
@@ -152,7 +156,7 @@ class Search {
   std::optional<Scaled> sensitivities(std::size_t& runs) {
     Sensitivities s;
     try {
-      s = post::sensitivities<Policy>(model_, current_, u(z_), perturbation_, options_.threads, policy_);
+      s = post::sensitivities<Policy>(model_, current_, u(z_), perturbation_, pool_, policy_);
     } catch (const Error& error) {
       finish(SearchStatus::failed, std::string("a perturbed run failed: ") + error.what());
       return std::nullopt;
@@ -319,6 +323,7 @@ class Search {
   Eigen::VectorXd scale_, perturbation_, z_, c_;
   Nominal current_;
   double p2_ = 0.0;
+  ThreadPool pool_;
   std::string failure_;
   SearchResult result_;
 };

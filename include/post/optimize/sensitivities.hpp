@@ -17,7 +17,7 @@
 
 #include "post/core/error.hpp"
 #include "post/optimize/nonlinear_program.hpp"
-#include "post/optimize/parallel_for.hpp"
+#include "post/optimize/thread_pool.hpp"
 
 namespace post {
 
@@ -96,13 +96,28 @@ inline void require_finite(const Evaluation& e, std::size_t control) {
   }
 }
 
+/// The controls in the order to run their perturbations: for a model that restarts them
+/// (`entry_phase(j)`), those that enter earliest, and so cost most, first, so that the threads
+/// finish together; else in order. The results do not depend on it.
+template <class Model>
+std::vector<std::size_t> longest_first(const Model& model) {
+  std::vector<std::size_t> order(model.control_count());
+  for (std::size_t j = 0; j < order.size(); ++j)
+    order[j] = j;
+  if constexpr (requires { model.entry_phase(std::size_t{}); }) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return model.entry_phase(a) < model.entry_phase(b); });
+  }
+  return order;
+}
+
 }  // namespace detail
 
 /// \brief The sensitivities at `nominal` (the model's evaluation at `u`) by the difference
-/// policy `Policy`, with perturbations `du` (in the controls' units), on `threads` threads.
+/// policy `Policy`, with perturbations `du` (in the controls' units), on the threads of `pool`.
 template <class Policy = ForwardDifference, OptimizationModel Model>
 Sensitivities sensitivities(const Model& model, const typename Model::Nominal& nominal, const Eigen::VectorXd& u,
-                            const Eigen::VectorXd& du, std::size_t threads = 1, const Policy& policy = {}) {
+                            const Eigen::VectorXd& du, ThreadPool& pool, const Policy& policy = {}) {
   const std::size_t m = model.control_count();
   const std::vector<ConstraintSpec>& specs = model.constraints();
   const auto n = static_cast<Eigen::Index>(specs.size());
@@ -113,8 +128,10 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
     }
   }
   constexpr std::size_t per = Policy::runs_per_control;
+  const std::vector<std::size_t> order = detail::longest_first(model);
   std::vector<Evaluation> runs(m * per);
-  parallel_for(m * per, threads, [&](std::size_t task) {
+  pool.run(m * per, [&](std::size_t slot) {
+    const std::size_t task = order[slot / per] * per + slot % per;
     const std::size_t j = task / per;
     Eigen::VectorXd shifted = u;
     shifted[static_cast<Eigen::Index>(j)] += (task % per == 0 ? 1.0 : -1.0) * du[static_cast<Eigen::Index>(j)];
@@ -145,7 +162,7 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
       if (moves[j] < policy.too_small || moves[j] > policy.too_large) inaccurate.push_back(j);
     }
     std::vector<Evaluation> reversed(inaccurate.size());
-    parallel_for(inaccurate.size(), threads, [&](std::size_t task) {
+    pool.run(inaccurate.size(), [&](std::size_t task) {
       const std::size_t j = inaccurate[task];
       Eigen::VectorXd shifted = u;
       shifted[static_cast<Eigen::Index>(j)] -= du[static_cast<Eigen::Index>(j)];
@@ -165,6 +182,14 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
       set_column(j, runs[j * per], per == 2 ? &runs[j * per + 1] : nullptr);
   }
   return s;
+}
+
+/// \brief The same on `threads` threads started for this call.
+template <class Policy = ForwardDifference, OptimizationModel Model>
+Sensitivities sensitivities(const Model& model, const typename Model::Nominal& nominal, const Eigen::VectorXd& u,
+                            const Eigen::VectorXd& du, std::size_t threads = 1, const Policy& policy = {}) {
+  ThreadPool pool(threads);
+  return sensitivities<Policy>(model, nominal, u, du, pool, policy);
 }
 
 }  // namespace post

@@ -35,6 +35,16 @@ struct Stage {
   std::optional<std::variant<LiftDragAerodynamics<T>, CoefficientAerodynamics>> aerodynamics;
 };
 
+/// \brief How a phase's new `stage` sets the vehicle's mass.
+enum class Staging {
+  /// The old stage is dropped whole: the mass becomes the new stage's structure plus propellant.
+  replace,
+  /// POST's staging by jettison: the vehicle keeps its mass, less the phase's jettison; the new
+  /// stage's `propellant_mass` is loaded from it and the rest is its structure (the stage's
+  /// `structure_mass` is not used). A change of the launch mass then carries through to burnout.
+  keep_mass,
+};
+
 /// \brief The event that ends a phase: dictionary variable `variable` (a name or POST short
 /// name of flight_variables.hpp) reaches `value` (SI).
 template <Scalar T>
@@ -120,6 +130,7 @@ template <Scalar T>
 struct PhaseInput {
   std::string name;
   std::optional<Stage<T>> stage;                  ///< a new stage (jettisons the old one)
+  Staging staging = Staging::replace;             ///< how the new stage sets the mass
   std::optional<std::vector<Engine<T>>> engines;  ///< new engines for the current stage
   std::optional<AttitudeAngles> attitude;         ///< which angles the channels set
   std::optional<SteeringLaw<T>> pitch;            ///< pitch angle, or angle of attack, rad

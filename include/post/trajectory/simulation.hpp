@@ -879,10 +879,18 @@ class Simulator {
       throw InputError("the stage's structure and propellant masses are not both finite and non-negative",
                        "give masses in kg >= 0");
     }
+    const bool keeps_mass = input.stage && input.staging == Staging::keep_mass;
+    if (keeps_mass && first) {
+      throw InputError("the first phase's stage keeps the mass, but there is none yet", "stage by replacing");
+    }
     if (input.stage) {
       active.stage = *input.stage;
-      x.mass = active.stage.structure_mass + active.stage.propellant_mass;
-      if (first) x = initial_state(x.mass);
+      if (keeps_mass) {
+        active.stage.structure_mass = x.mass;  // the propellant is taken from it below
+      } else {
+        x.mass = active.stage.structure_mass + active.stage.propellant_mass;
+        if (first) x = initial_state(x.mass);
+      }
     }
     if (input.engines) active.stage.engines = *input.engines;
     const auto* coefficients =
@@ -912,6 +920,15 @@ class Simulator {
       }
       active.stage.structure_mass -= *dropped;
       x.mass -= *dropped;
+    }
+    if (keeps_mass) {
+      if (!(active.stage.propellant_mass < active.stage.structure_mass)) {
+        throw InputError("the stage's propellant of " + std::to_string(active.stage.propellant_mass) +
+                             " kg is not less than the vehicle's mass of " +
+                             std::to_string(active.stage.structure_mass) + " kg after the jettison",
+                         "load less propellant, or jettison less");
+      }
+      active.stage.structure_mass -= active.stage.propellant_mass;
     }
     if (!(0.0 < x.mass)) throw InputError("the vehicle's mass is not positive", "give positive stage masses");
     set_engines(active);

@@ -1,0 +1,13 @@
+#pragma once
+/// \file
+/// \brief Everything in post/optimize: the nonlinear program, sensitivities, the search
+/// algorithms and trajectories as problems.
+
+#include "post/optimize/function_model.hpp"
+#include "post/optimize/newton_raphson.hpp"
+#include "post/optimize/nonlinear_program.hpp"
+#include "post/optimize/projected_gradient.hpp"
+#include "post/optimize/search.hpp"
+#include "post/optimize/sensitivities.hpp"
+#include "post/optimize/thread_pool.hpp"
+#include "post/optimize/trajectory_problem.hpp"

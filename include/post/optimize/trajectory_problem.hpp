@@ -1,0 +1,354 @@
+#pragma once
+/// \file
+/// \brief A trajectory as an `OptimizationModel` (seed, "Targeting and Optimization Input
+/// (SEARCH)"): controls are handles onto the phase data, dependent variables and the objective
+/// are dictionary variables at events, and a perturbed run restarts from the cached start of the
+/// phase its control first acts in.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/fwd.hpp"
+#include "post/optimize/nonlinear_program.hpp"
+#include "post/trajectory/flight_variables.hpp"
+#include "post/trajectory/phase.hpp"
+#include "post/trajectory/simulation_options.hpp"
+#include "post/trajectory/simulation_result.hpp"
+
+namespace post {
+
+/// \brief A steering channel.
+enum class SteeringChannel { roll, yaw, pitch };
+
+/// \brief Handles: what a control sets. Phases are named; the control first acts in that phase.
+namespace control {
+
+/// The coefficient of `power` (0: the constant term, 1: the rate, ...) of a phase's steering
+/// polynomial on `channel` (rad per unit of its variable to the power).
+struct SteeringCoefficient {
+  std::string phase;
+  SteeringChannel channel = SteeringChannel::pitch;
+  std::size_t power = 1;
+};
+
+/// The value of the criterion that ends a phase (POST lets an event's time or latitude vary).
+struct EndValue {
+  std::string phase;
+};
+
+/// The launch mass (kg): the first stage's structure is set so that structure plus propellant
+/// is the value.
+struct LaunchMass {};
+
+/// A stage's structure or propellant mass (kg), in the phase that gives the stage.
+struct StageStructure {
+  std::string phase;
+};
+struct StagePropellant {
+  std::string phase;
+};
+
+/// The mass jettisoned at a phase's start event (kg).
+struct JettisonMass {
+  std::string phase;
+};
+
+/// The y-value at `index` of a phase's steering table on `channel` (rad).
+struct SteeringTableValue {
+  std::string phase;
+  SteeringChannel channel = SteeringChannel::pitch;
+  std::size_t index = 0;
+};
+
+}  // namespace control
+
+using ControlHandle =
+    std::variant<control::SteeringCoefficient, control::EndValue, control::LaunchMass, control::StageStructure,
+                 control::StagePropellant, control::JettisonMass, control::SteeringTableValue>;
+
+/// \brief An independent variable: what it sets, its initial value and perturbation in the
+/// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
+/// (the search moves u / scale; default |initial|, or 1000 perturbations for a zero start).
+struct Control {
+  std::string name;
+  ControlHandle handle;
+  double initial = 0.0;
+  double perturbation = 0.0;
+  double unit = 1.0;
+  std::optional<double> scale;
+};
+
+/// \brief Where a dependent variable or the objective is read: the plus side of the start event
+/// of phase `phase` (by name), or, with `phase` empty, the end of the trajectory.
+struct EventPoint {
+  std::string phase;
+};
+
+/// \brief A dependent variable: a dictionary variable at an event, its relation, value and
+/// tolerance (SI).
+struct Target {
+  std::string variable;
+  EventPoint at;
+  Relation relation = Relation::equal;
+  double value = 0.0;
+  double tolerance = 1.0;
+};
+
+/// \brief The objective: a dictionary variable at an event, maximized or minimized, with a
+/// weight (the search minimizes -weight times a maximized objective).
+struct Objective {
+  enum class Sense { minimize, maximize };
+  std::string variable;
+  EventPoint at;
+  Sense sense = Sense::minimize;
+  double weight = 1.0;
+};
+
+/// \brief The whole formulation, POST's $SEARCH block.
+struct SearchFormulation {
+  std::vector<Control> controls;
+  std::vector<Target> targets;
+  std::optional<Objective> objective;  ///< none: targeting
+};
+
+/// \brief The trajectory of `phases` flown by `simulator` (which must outlive the problem), as a
+/// function of the controls.
+template <class Simulator>
+class TrajectoryProblem {
+ public:
+  struct Nominal {
+    Evaluation evaluation;
+    SimulationResult result;
+  };
+
+  TrajectoryProblem(const Simulator& simulator, std::vector<PhaseInput<double>> phases, SearchFormulation formulation,
+                    SimulationOptions options = {})
+      : simulator_(simulator), phases_(std::move(phases)), formulation_(std::move(formulation)), options_(options) {
+    if (formulation_.controls.empty()) throw InputError("the search has no controls", "give at least one control");
+    for (const Control& c : formulation_.controls) {
+      if (!(c.perturbation != 0.0) || !std::isfinite(c.perturbation) || !std::isfinite(c.initial) || !(c.unit > 0.0) ||
+          (c.scale && !(*c.scale > 0.0))) {
+        throw InputError("the control " + c.name +
+                             " needs a finite initial value, a non-zero perturbation, and a "
+                             "positive unit and scale",
+                         "give them in the control's unit");
+      }
+      entry_phase_.push_back(std::visit([&](const auto& handle) { return phase_of(handle, c.name); }, c.handle));
+    }
+    for (const Target& t : formulation_.targets) {
+      specs_.push_back({t.variable + describe(t.at), t.relation, t.value, t.tolerance});
+      specs_.back().validate();
+      readers_.push_back(reader(t.variable, t.at));
+    }
+    if (formulation_.objective) {
+      if (!(formulation_.objective->weight > 0.0)) {
+        throw InputError("the objective's weight is not positive", "give a weight > 0");
+      }
+      objective_reader_ = reader(formulation_.objective->variable, formulation_.objective->at);
+    }
+    // Check that every handle can be applied to these phases.
+    apply(initial());
+  }
+
+  std::size_t control_count() const { return formulation_.controls.size(); }
+  std::string control_name(std::size_t j) const { return formulation_.controls[j].name; }
+  Eigen::VectorXd initial() const {
+    return column([](const Control& c) { return c.initial; });
+  }
+  Eigen::VectorXd perturbations() const {
+    return column([](const Control& c) { return c.perturbation; });
+  }
+  Eigen::VectorXd scales() const {
+    return column([](const Control& c) {
+      return c.scale ? *c.scale : (c.initial != 0.0 ? std::abs(c.initial) : 1000.0 * std::abs(c.perturbation));
+    });
+  }
+  double objective_weight() const {
+    if (!formulation_.objective) return 0.0;
+    const double sign = formulation_.objective->sense == Objective::Sense::maximize ? -1.0 : 1.0;
+    return sign * formulation_.objective->weight;
+  }
+  const std::vector<ConstraintSpec>& constraints() const { return specs_; }
+  /// The phase (index) where control `j` first acts: perturbed runs restart there.
+  std::size_t entry_phase(std::size_t j) const { return entry_phase_[j]; }
+  const std::vector<PhaseInput<double>>& phases() const { return phases_; }
+  const Simulator& simulator() const { return simulator_; }
+
+  /// The phases with the controls `u` (user units) applied.
+  std::vector<PhaseInput<double>> apply(const Eigen::VectorXd& u) const {
+    std::vector<PhaseInput<double>> phases = phases_;
+    for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
+      const Control& c = formulation_.controls[j];
+      const double value = u[static_cast<Eigen::Index>(j)] * c.unit;
+      std::visit([&](const auto& handle) { set(handle, c.name, value, phases); }, c.handle);
+    }
+    return phases;
+  }
+
+  Nominal evaluate(const Eigen::VectorXd& u) const {
+    SimulationResult result = simulator_.run(apply(u), options_);
+    Evaluation evaluation = read(result);
+    return {std::move(evaluation), std::move(result)};
+  }
+
+  /// The run at `u`, which differs from the nominal's controls in control `j` only: it restarts
+  /// from the nominal's start of the phase where `j` first acts, and equals a full run to the bit.
+  Evaluation evaluate_perturbed(const Nominal& nominal, const Eigen::VectorXd& u, std::size_t j) const {
+    return read(simulator_.rerun_from(nominal.result, entry_phase_[j], apply(u), options_));
+  }
+
+  /// The objective and dependent variables of a flown trajectory.
+  Evaluation read(const SimulationResult& result) const {
+    Evaluation e;
+    e.dependent.resize(static_cast<Eigen::Index>(readers_.size()));
+    for (std::size_t i = 0; i < readers_.size(); ++i)
+      e.dependent[static_cast<Eigen::Index>(i)] = value(result, readers_[i], specs_[i].name);
+    if (objective_reader_) e.objective = value(result, *objective_reader_, "the objective");
+    return e;
+  }
+
+ private:
+  /// A dictionary variable at an event: the field and the phase whose start it is (or none: the end).
+  struct Reader {
+    double FlightVariables::*field;
+    std::optional<std::size_t> phase;
+  };
+
+  Reader reader(const std::string& variable, const EventPoint& at) const {
+    return {find_flight_variable(variable).field,
+            at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable))};
+  }
+
+  double value(const SimulationResult& result, const Reader& r, const std::string& what) const {
+    if (!result.termination.empty()) {
+      throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
+                        "bring the controls back into a range where the trajectory flies to its end");
+    }
+    if (!r.phase) return result.final.variables.*r.field;
+    if (*r.phase >= result.phase_starts.size()) {
+      throw DomainError(
+          "the event starting phase " + phases_[*r.phase].name + ", where " + what + " is read, did not occur",
+          "check the phases' end criteria");
+    }
+    return result.phase_starts[*r.phase].variables.*r.field;
+  }
+
+  static std::string describe(const EventPoint& at) { return at.phase.empty() ? " at the end" : " at " + at.phase; }
+
+  std::size_t phase_index(const std::string& name, const std::string& what) const {
+    for (std::size_t k = 0; k < phases_.size(); ++k)
+      if (phases_[k].name == name) return k;
+    throw InputError("there is no phase named '" + name + "' (used by " + what + ")", "name one of the phases");
+  }
+
+  template <class F>
+  Eigen::VectorXd column(const F& f) const {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(formulation_.controls.size()));
+    for (std::size_t j = 0; j < formulation_.controls.size(); ++j)
+      v[static_cast<Eigen::Index>(j)] = f(formulation_.controls[j]);
+    return v;
+  }
+
+  std::size_t phase_of(const control::LaunchMass&, const std::string&) const { return 0; }
+  template <class Handle>
+  std::size_t phase_of(const Handle& handle, const std::string& name) const {
+    return phase_index(handle.phase, "the control " + name);
+  }
+
+  static std::optional<SteeringLaw<double>>& channel(PhaseInput<double>& phase, SteeringChannel which) {
+    switch (which) {
+      case SteeringChannel::roll:
+        return phase.roll;
+      case SteeringChannel::yaw:
+        return phase.yaw;
+      case SteeringChannel::pitch:
+        break;
+    }
+    return phase.pitch;
+  }
+
+  template <class Law>
+  Law& law(PhaseInput<double>& phase, SteeringChannel which, const std::string& name, const char* kind) const {
+    auto& steering = channel(phase, which);
+    Law* found = steering ? std::get_if<Law>(&*steering) : nullptr;
+    if (!found) {
+      throw InputError("the control " + name + " sets a " + kind + " coefficient, but phase '" + phase.name +
+                           "' gives no such steering on that channel",
+                       std::string("give the phase a ") + kind + " on the channel");
+    }
+    return *found;
+  }
+
+  void set(const control::SteeringCoefficient& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    auto& polynomial =
+        law<SteeringPolynomial<double>>(phases[phase_index(h.phase, name)], h.channel, name, "steering polynomial");
+    if (h.power == 0) {
+      polynomial.c0 = value;
+    } else if (h.power <= polynomial.coefficients.size()) {
+      polynomial.coefficients[h.power - 1] = value;
+    } else {
+      throw InputError(
+          "the control " + name + " sets power " + std::to_string(h.power) + " of a cubic steering polynomial",
+          "give a power from 0 to 3");
+    }
+  }
+  void set(const control::SteeringTableValue& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    auto& table = law<SteeringTable<double>>(phases[phase_index(h.phase, name)], h.channel, name, "steering table");
+    if (h.index >= table.table.values().size()) {
+      throw InputError("the control " + name + " sets value " + std::to_string(h.index) + " of a table of " +
+                           std::to_string(table.table.values().size()),
+                       "give an index into the table");
+    }
+    table.table.set_value(h.index, value);
+  }
+  void set(const control::EndValue& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    phases[phase_index(h.phase, name)].end.value = value;
+  }
+  void set(const control::LaunchMass&, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    Stage<double>& stage = require_stage(phases.front(), name);
+    stage.structure_mass = value - stage.propellant_mass;
+  }
+  void set(const control::StageStructure& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    require_stage(phases[phase_index(h.phase, name)], name).structure_mass = value;
+  }
+  void set(const control::StagePropellant& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    require_stage(phases[phase_index(h.phase, name)], name).propellant_mass = value;
+  }
+  void set(const control::JettisonMass& h, const std::string& name, double value,
+           std::vector<PhaseInput<double>>& phases) const {
+    phases[phase_index(h.phase, name)].jettison_mass = value;
+  }
+
+  static Stage<double>& require_stage(PhaseInput<double>& phase, const std::string& name) {
+    if (!phase.stage) {
+      throw InputError("the control " + name + " sets a stage mass, but phase '" + phase.name + "' gives no stage",
+                       "point it at a phase that gives a stage");
+    }
+    return *phase.stage;
+  }
+
+  const Simulator& simulator_;
+  std::vector<PhaseInput<double>> phases_;
+  SearchFormulation formulation_;
+  SimulationOptions options_;
+  std::vector<std::size_t> entry_phase_;
+  std::vector<ConstraintSpec> specs_;
+  std::vector<Reader> readers_;
+  std::optional<Reader> objective_reader_;
+};
+
+}  // namespace post

@@ -1,0 +1,143 @@
+// Trajectories as optimization problems: restarted perturbed runs equal full reruns to the bit,
+// results do not depend on the thread count, symmetric differences are second-order accurate,
+// the seed's Example 1 converges to POST's optimum from a far guess, and bad formulations are
+// diagnosed.
+
+#include <post/optimize.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "../../examples/ascent_optimization_case.hpp"
+
+namespace {
+
+using namespace ascent_optimization;
+
+/// The same problem with every perturbed run flown from the start.
+struct FullReruns {
+  const Problem& problem;
+  using Nominal = Problem::Nominal;
+  std::size_t control_count() const { return problem.control_count(); }
+  std::string control_name(std::size_t j) const { return problem.control_name(j); }
+  Eigen::VectorXd initial() const { return problem.initial(); }
+  Eigen::VectorXd perturbations() const { return problem.perturbations(); }
+  Eigen::VectorXd scales() const { return problem.scales(); }
+  double objective_weight() const { return problem.objective_weight(); }
+  const std::vector<post::ConstraintSpec>& constraints() const { return problem.constraints(); }
+  Nominal evaluate(const Eigen::VectorXd& u) const { return problem.evaluate(u); }
+  post::Evaluation evaluate_perturbed(const Nominal&, const Eigen::VectorXd& u, std::size_t) const {
+    return problem.evaluate(u).evaluation;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("restarted perturbed runs give the full-rerun gradient to the last bit, on any number of threads") {
+  const auto simulator = sample_ascent::simulator();
+  const Problem problem(simulator, phases(), formulation());
+  const Eigen::VectorXd u = problem.initial();
+  const auto nominal = problem.evaluate(u);
+  const auto restarted = post::sensitivities(problem, nominal, u, problem.perturbations(), 1);
+  const auto full = post::sensitivities(FullReruns{problem}, nominal, u, problem.perturbations(), 1);
+  CHECK(restarted.gradient == full.gradient);
+  CHECK(restarted.jacobian == full.jacobian);
+  const auto two_threads = post::sensitivities(problem, nominal, u, problem.perturbations(), 2);
+  CHECK(two_threads.gradient == restarted.gradient);
+  CHECK(two_threads.jacobian == restarted.jacobian);
+  // Each pitch rate enters at its phase; the launch mass at the first.
+  CHECK(problem.entry_phase(0) == 1);
+  CHECK(problem.entry_phase(7) == 9);
+  CHECK(problem.entry_phase(8) == 0);
+}
+
+TEST_CASE("symmetric differences are second-order accurate, forward differences first-order") {
+  // d/du sin(u) at u = 1 against cos(1): the error falls as du^2 and du respectively.
+  const auto sine = [](const Eigen::VectorXd& u) { return post::Evaluation{std::sin(u[0]), Eigen::VectorXd(0)}; };
+  const post::FunctionModel model(sine, Eigen::VectorXd::Ones(1), {});
+  const auto error = [&](auto policy, double du) {
+    const auto nominal = model.evaluate(model.initial());
+    const auto s =
+        post::sensitivities<decltype(policy)>(model, nominal, model.initial(), Eigen::VectorXd::Constant(1, du));
+    return std::abs(s.gradient[0] - std::cos(1.0));
+  };
+  const double symmetric_ratio = error(post::SymmetricDifference{}, 1e-2) / error(post::SymmetricDifference{}, 1e-3);
+  const double forward_ratio = error(post::ForwardDifference{}, 1e-2) / error(post::ForwardDifference{}, 1e-3);
+  CHECK(symmetric_ratio == doctest::Approx(100.0).epsilon(0.01));
+  CHECK(forward_ratio == doctest::Approx(10.0).epsilon(0.01));
+}
+
+TEST_CASE("Example 1 converges from a far guess to POST's optimum, identically on 1 and 2 threads") {
+  const auto simulator = sample_ascent::simulator();
+  const Problem problem(simulator, phases(), formulation());
+  const auto start = problem.evaluate(problem.initial());
+  CHECK(post::weighted_error_p2(problem.constraints(), start.evaluation.dependent) >= 1e7);
+  const auto result = post::projected_gradient(problem, options(1));
+  REQUIRE(result.status == post::SearchStatus::converged);
+  CHECK(result.p2 <= 1.0);
+  REQUIRE(result.ctha_deg);
+  CHECK(*result.ctha_deg > 89.8);
+  // POST's optimum is 310 300 lb (seed Table 13). Flown with POST's own optimal controls, our
+  // model reaches burnout 410 ft high (its atmosphere and integration differ slightly), so its
+  // optimum lies a little above: measured 310 508 lb, +0.07 %.
+  const double burnout_lb = result.evaluation.objective / kPoundForce;
+  CHECK(burnout_lb == doctest::Approx(310300.0).epsilon(1.5e-3));
+  CHECK(result.iterations.size() < 50);
+  const auto parallel = post::projected_gradient(problem, options(2));
+  CHECK(parallel.controls == result.controls);
+  CHECK(parallel.iterations.size() == result.iterations.size());
+}
+
+TEST_CASE("staging by jettison carries a change of the launch mass one to one to burnout") {
+  const auto simulator = sample_ascent::simulator();
+  auto heavier = phases();
+  heavier.front().stage->structure_mass += 1000.0;
+  const auto nominal = simulator.run(phases());
+  const auto changed = simulator.run(heavier);
+  CHECK(changed.final.state.mass - nominal.final.state.mass == doctest::Approx(1000.0).epsilon(1e-9));
+  // Replacing the stage instead forgets it.
+  auto replaced = heavier;
+  replaced[8].staging = post::Staging::replace;
+  replaced[8].jettison_mass.reset();
+  CHECK(simulator.run(replaced).final.state.mass == doctest::Approx(nominal.final.state.mass).epsilon(1e-12));
+  // And staging by jettison matches the sample's replacement at the nominal launch mass.
+  const auto sample = simulator.run(sample_ascent::phases());
+  CHECK(nominal.final.state.mass == doctest::Approx(sample.final.state.mass).epsilon(1e-12));
+  CHECK(nominal.final.variables.altitude == doctest::Approx(sample.final.variables.altitude).epsilon(1e-12));
+}
+
+TEST_CASE("bad formulations are diagnosed with the best point found, never a crash") {
+  const auto simulator = sample_ascent::simulator();
+  SUBCASE("an unknown phase, variable or steering law") {
+    auto search = formulation();
+    search.targets.push_back({.variable = "altitude", .at = {"no such phase"}, .value = 0.0});
+    CHECK_THROWS_WITH_AS(Problem(simulator, phases(), search), doctest::Contains("no phase named"), post::InputError);
+    search = formulation();
+    search.targets.push_back({.variable = "altitud", .value = 0.0});
+    CHECK_THROWS_AS(Problem(simulator, phases(), search), post::InputError);
+    search = formulation();
+    search.controls[0].handle = post::control::SteeringCoefficient{"8", post::SteeringChannel::pitch, 1};
+    CHECK_THROWS_WITH_AS(Problem(simulator, phases(), search), doctest::Contains("phase '8' gives no such steering"),
+                         post::InputError);
+  }
+  SUBCASE("contradictory targets end with no progress, not a crash") {
+    auto search = formulation();
+    search.targets.push_back({.variable = "altitude", .value = 350000.0 * kFoot, .tolerance = 100.0 * kFoot});
+    const Problem problem(simulator, phases(), search);
+    const auto result = post::projected_gradient(problem, options());
+    CHECK(result.status == post::SearchStatus::no_progress);
+    CHECK(result.p2 > 1.0);
+    CHECK(result.message.find("infeasible") != std::string::npos);
+  }
+  SUBCASE("the iteration limit is a status") {
+    auto limited = options();
+    limited.max_iterations = 2;
+    const Problem problem(simulator, phases(), formulation());
+    const auto result = post::projected_gradient(problem, limited);
+    CHECK(result.status == post::SearchStatus::iteration_limit);
+    CHECK(result.iterations.size() == 3);
+  }
+}
