@@ -1,5 +1,5 @@
 # One program per capability; each writes its results (CSV/JSON) and a plot.
-foreach(example atmosphere_profile sample_ascent ascent_optimization)
+foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post::post post_project_options)
 endforeach()
@@ -24,6 +24,8 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_ascent_optimization_files
     COMMAND ascent_optimization --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_optimization_output --threads 2)
   set_tests_properties(example_ascent_optimization_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*profile.csv")
+  add_test(NAME example_entry_targeting_json COMMAND entry_targeting --json)
+  set_tests_properties(example_entry_targeting_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"converged\"")
   add_test(NAME example_ascent_optimization_bad_threads COMMAND ascent_optimization --threads two)
   set_tests_properties(example_ascent_optimization_bad_threads PROPERTIES WILL_FAIL TRUE)
 endif()

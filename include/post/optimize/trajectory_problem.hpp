@@ -61,6 +61,12 @@ struct JettisonMass {
   std::string phase;
 };
 
+/// A value of the start (`LaunchSite`: latitude, longitude, altitude, relative speed,
+/// flight-path angle or heading), which acts from the first phase.
+struct Start {
+  double LaunchSite::*field;
+};
+
 /// The y-value at `index` of a phase's steering table on `channel` (rad).
 struct SteeringTableValue {
   std::string phase;
@@ -72,7 +78,7 @@ struct SteeringTableValue {
 
 using ControlHandle =
     std::variant<control::SteeringCoefficient, control::EndValue, control::LaunchMass, control::StageStructure,
-                 control::StagePropellant, control::JettisonMass, control::SteeringTableValue>;
+                 control::StagePropellant, control::JettisonMass, control::Start, control::SteeringTableValue>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
 /// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
@@ -142,6 +148,7 @@ class TrajectoryProblem {
                          "give them in the control's unit");
       }
       entry_phase_.push_back(std::visit([&](const auto& handle) { return phase_of(handle, c.name); }, c.handle));
+      moves_start_ = moves_start_ || std::holds_alternative<control::Start>(c.handle);
     }
     for (const Target& t : formulation_.targets) {
       specs_.push_back({t.variable + describe(t.at), t.relation, t.value, t.tolerance});
@@ -154,8 +161,9 @@ class TrajectoryProblem {
       }
       objective_reader_ = reader(formulation_.objective->variable, formulation_.objective->at);
     }
-    // Check that every handle can be applied to these phases.
+    // Check that every handle can be applied to these phases, and the start made.
     apply(initial());
+    if (moves_start_) site(initial()).validate();
   }
 
   std::size_t control_count() const { return formulation_.controls.size(); }
@@ -194,7 +202,7 @@ class TrajectoryProblem {
   }
 
   Nominal evaluate(const Eigen::VectorXd& u) const {
-    SimulationResult result = simulator_.run(apply(u), options_);
+    SimulationResult result = fly(u, [&](const Simulator& s) { return s.run(apply(u), options_); });
     Evaluation evaluation = read(result);
     return {std::move(evaluation), std::move(result)};
   }
@@ -202,7 +210,20 @@ class TrajectoryProblem {
   /// The run at `u`, which differs from the nominal's controls in control `j` only: it restarts
   /// from the nominal's start of the phase where `j` first acts, and equals a full run to the bit.
   Evaluation evaluate_perturbed(const Nominal& nominal, const Eigen::VectorXd& u, std::size_t j) const {
-    return read(simulator_.rerun_from(nominal.result, entry_phase_[j], apply(u), options_));
+    return read(
+        fly(u, [&](const Simulator& s) { return s.rerun_from(nominal.result, entry_phase_[j], apply(u), options_); }));
+  }
+
+  /// The start with the `control::Start` controls of `u` applied.
+  LaunchSite site(const Eigen::VectorXd& u) const {
+    LaunchSite site = simulator_.site();
+    for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
+      const Control& c = formulation_.controls[j];
+      if (const auto* start = std::get_if<control::Start>(&c.handle)) {
+        site.*(start->field) = u[static_cast<Eigen::Index>(j)] * c.unit;
+      }
+    }
+    return site;
   }
 
   /// The objective and dependent variables of a flown trajectory.
@@ -257,7 +278,15 @@ class TrajectoryProblem {
     return v;
   }
 
+  /// `flight(simulator)` on the simulator, or, when controls move the start, on a copy from there.
+  template <class Flight>
+  SimulationResult fly(const Eigen::VectorXd& u, const Flight& flight) const {
+    if (!moves_start_) return flight(simulator_);
+    return flight(simulator_.with_site(site(u)));
+  }
+
   std::size_t phase_of(const control::LaunchMass&, const std::string&) const { return 0; }
+  std::size_t phase_of(const control::Start&, const std::string&) const { return 0; }
   template <class Handle>
   std::size_t phase_of(const Handle& handle, const std::string& name) const {
     return phase_index(handle.phase, "the control " + name);
@@ -328,6 +357,7 @@ class TrajectoryProblem {
            std::vector<PhaseInput<double>>& phases) const {
     require_stage(phases[phase_index(h.phase, name)], name).propellant_mass = value;
   }
+  void set(const control::Start&, const std::string&, double, std::vector<PhaseInput<double>>&) const {}
   void set(const control::JettisonMass& h, const std::string& name, double value,
            std::vector<PhaseInput<double>>& phases) const {
     phases[phase_index(h.phase, name)].jettison_mass = value;
@@ -346,6 +376,7 @@ class TrajectoryProblem {
   SearchFormulation formulation_;
   SimulationOptions options_;
   std::vector<std::size_t> entry_phase_;
+  bool moves_start_ = false;
   std::vector<ConstraintSpec> specs_;
   std::vector<Reader> readers_;
   std::optional<Reader> objective_reader_;

@@ -127,18 +127,28 @@ class Simulator {
         wind_(std::move(wind)),
         ellipsoid_(planet_.ellipsoid()),
         atmosphere_(std::move(atmosphere)),
-        site_(site),
+        site_(site.validate()),
         C_launch_eci_(launch_from_eci(ellipsoid_.geodetic_latitude_on_surface(site.geocentric_latitude), site.longitude,
                                       site.azimuth)) {}
 
-  /// \brief The state on the pad at t = 0 with mass `mass` (kg): at rest on the rotating planet.
+  /// \brief The state at t = 0 with mass `mass` (kg): at the site, moving with the rotating
+  /// planet plus the site's relative velocity, `V (cos(gamma) cos(psi), cos(gamma) sin(psi),
+  /// -sin(gamma))` in the geocentric north-east-down axes.
   State3<double> initial_state(double mass) const {
     const double radius = ellipsoid_.surface_radius(site_.geocentric_latitude) + site_.altitude;
     const double c = std::cos(site_.geocentric_latitude);
     const Vector3<Eci> r(radius * c * std::cos(site_.longitude), radius * c * std::sin(site_.longitude),
                          radius * std::sin(site_.geocentric_latitude));
-    return {r, cross(planet_angular_velocity(planet_), r), mass};
+    const double v = site_.relative_speed, gamma = site_.relative_flight_path_angle, psi = site_.relative_heading;
+    const Vector3<Geographic> v_ned(v * std::cos(gamma) * std::cos(psi), v * std::cos(gamma) * std::sin(psi),
+                                    -v * std::sin(gamma));
+    return {r, cross(planet_angular_velocity(planet_), r) + geographic_from_eci(r).inverse() * v_ned, mass};
   }
+
+  const LaunchSite& site() const { return site_; }
+
+  /// \brief The same simulator starting from `site` (the optimizer's controls on the initial state).
+  Simulator with_site(const LaunchSite& site) const { return Simulator(planet_, atmosphere_, site, gravity_, wind_); }
 
   /// \brief The phase data in force at the start of a run whose first phase is `input`, and the
   /// state on the pad in `x`: what `derivative` needs to drive another integrator.
