@@ -3,9 +3,11 @@
 /// \brief Everything in post/optimize: the nonlinear program, sensitivities, the search
 /// algorithms and trajectories as problems.
 
+#include "post/optimize/davidon.hpp"
 #include "post/optimize/function_model.hpp"
 #include "post/optimize/newton_raphson.hpp"
 #include "post/optimize/nonlinear_program.hpp"
+#include "post/optimize/penalty_method.hpp"
 #include "post/optimize/projected_gradient.hpp"
 #include "post/optimize/search.hpp"
 #include "post/optimize/sensitivities.hpp"

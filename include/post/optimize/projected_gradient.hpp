@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "post/optimize/davidon.hpp"
 #include "post/optimize/search.hpp"
 
 namespace post {
@@ -130,15 +131,8 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
       metric.setIdentity();
       metric_learned = false;
     } else {
-      const Eigen::VectorXd dz = projection * (search.z() - previous_z);
-      const Eigen::VectorXd dg = projection * (projected - previous_projected);
-      const double dz_dg = dz.dot(dg);
-      const Eigen::VectorXd h_dg = metric * dg;
-      const double dg_h_dg = dg.dot(h_dg);
-      if (dz_dg > 0.0 && dg_h_dg > 0.0) {
-        metric += dz * dz.transpose() / dz_dg - h_dg * h_dg.transpose() / dg_h_dg;
-        metric_learned = true;
-      }
+      metric_learned |=
+          davidon_update(metric, projection * (search.z() - previous_z), projection * (projected - previous_projected));
     }
     previous_active = active;
     previous_z = search.z();

@@ -170,13 +170,11 @@ class Search {
       const double factor = (specs[i].relation == Relation::at_most ? -1.0 : 1.0) / specs[i].tolerance;
       scaled.jacobian.row(static_cast<Eigen::Index>(i)) *= factor;
     }
-    for (Eigen::Index j = 0; j < scaled.gradient.size(); ++j) {
-      if (scaled.gradient[j] == 0.0 && (scaled.jacobian.rows() == 0 || scaled.jacobian.col(j).isZero(0.0))) {
-        finish(SearchStatus::no_effect, "control " + model_.control_name(static_cast<std::size_t>(j)) +
-                                            " changes neither the objective nor any constraint; remove it, or "
-                                            "check that it acts on the trajectory");
-        return std::nullopt;
-      }
+    if (!s.unmoved.empty()) {
+      finish(SearchStatus::no_effect, "control " + model_.control_name(s.unmoved.front()) +
+                                          " changes neither the objective nor any constraint; remove it, or "
+                                          "check that it acts on the trajectory");
+      return std::nullopt;
     }
     return scaled;
   }

@@ -46,6 +46,7 @@ struct Sensitivities {
   Eigen::VectorXd gradient;  ///< of the objective (in the sense minimized)
   Eigen::MatrixXd jacobian;  ///< of the dependent variables, one row per constraint
   Eigen::VectorXd next_perturbations;
+  std::vector<std::size_t> unmoved;  ///< the controls whose perturbed runs changed nothing at all
   std::size_t runs = 0;
 };
 
@@ -144,6 +145,14 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
   s.next_perturbations = du;
   s.runs = m * per;
   const Evaluation& base = nominal.evaluation;
+  for (std::size_t j = 0; j < m; ++j) {
+    bool moved = false;
+    for (std::size_t r = 0; r < per; ++r) {
+      const Evaluation& e = runs[j * per + r];
+      moved = moved || e.objective != base.objective || e.dependent != base.dependent;
+    }
+    if (!moved) s.unmoved.push_back(j);
+  }
   const auto set_column = [&](std::size_t j, const Evaluation& plus, const Evaluation* minus) {
     const auto k = static_cast<Eigen::Index>(j);
     if (minus) {
