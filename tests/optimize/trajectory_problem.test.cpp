@@ -82,7 +82,7 @@ TEST_CASE("Example 1 converges from a far guess to POST's optimum, identically o
   CHECK(*result.ctha_deg > 89.8);
   // POST's optimum is 310 300 lb (seed Table 13). Flown with POST's own optimal controls, our
   // model reaches burnout 410 ft high (its atmosphere and integration differ slightly), so its
-  // optimum lies a little above: measured 310 508 lb, +0.07 %.
+  // optimum lies a little above: measured 310 510 lb, +0.07 %.
   const double burnout_lb = result.evaluation.objective / kPoundForce;
   CHECK(burnout_lb == doctest::Approx(310300.0).epsilon(1.5e-3));
   CHECK(result.iterations.size() < 50);

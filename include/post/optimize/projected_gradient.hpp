@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "post/optimize/davidon.hpp"
+#include "post/optimize/line_search.hpp"
 #include "post/optimize/search.hpp"
 
 namespace post {
@@ -43,8 +44,9 @@ inline std::vector<Eigen::Index> active_set(const std::vector<ConstraintSpec>& s
 ///   cost falls into the interior is relaxed;
 /// - the direction is `-P H P g` with Davidon's (DFP) inverse-Hessian estimate H over the
 ///   manifold, updated from successive projected gradients and reset when the active set changes;
-/// - the one-dimensional search minimizes the estimated net cost `h = F - lambda' c_A`: the cost
-///   less the linearized cost of correcting back to the constraints, fitted by a parabola;
+/// - the one-dimensional search (`line_minimum`) minimizes the estimated net cost
+///   `h = F - lambda' c_A`: the cost less the linearized cost of correcting back to the
+///   constraints; it stops short of the linearized boundary of an inactive inequality;
 /// - CTHA (eq. 39), the angle between g and P g, tends to 90 deg at a constrained optimum;
 /// - it stops when two successive iteration pairs change the cost by less than `cost_tolerance`
 ///   and the scaled controls by less than `control_tolerance` at a feasible point, or when a
@@ -146,16 +148,13 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
                                                  std::to_string(ctha) + " deg)");
       break;
     }
-    // The estimated net cost along the ray, minimized through a parabola.
-    const auto net_cost = [&](const auto& t) {
-      double h = t.cost;
+    // The estimated net cost h = F - lambda' c_A, minimized along the ray.
+    const auto net_cost_of = [&](double cost, const Eigen::VectorXd& c) {
       for (std::size_t i = 0; i < active.size(); ++i)
-        h -= multipliers[static_cast<Eigen::Index>(i)] * t.c[active[i]];
-      return h;
+        cost -= multipliers[static_cast<Eigen::Index>(i)] * c[active[i]];
+      return cost;
     };
-    double h0 = search.cost();
-    for (std::size_t i = 0; i < active.size(); ++i)
-      h0 -= multipliers[static_cast<Eigen::Index>(i)] * search.constraints()[active[i]];
+    const double h0 = net_cost_of(search.cost(), search.constraints());
     const double length = direction.lpNorm<Eigen::Infinity>();
     // No longer than the step limit, nor past the linearized boundary of an inactive inequality.
     double longest = options.max_step / length;
@@ -168,33 +167,10 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
       }
     }
     const double alpha_1 = std::min(metric_learned ? 1.0 : options.first_optimization_step / length, longest);
-    auto best = search.trial(direction, alpha_1, runs);
-    double best_h = best ? net_cost(*best) : std::numeric_limits<double>::infinity();
-    double best_alpha = alpha_1;
-    {
-      double alpha = 0.0;
-      if (std::isfinite(best_h)) {
-        const double curvature = 2.0 * (best_h - h0 - slope * alpha_1) / (alpha_1 * alpha_1);
-        alpha = curvature > 0.0 ? std::clamp(-slope / curvature, 0.1 * alpha_1, 4.0 * alpha_1) : 4.0 * alpha_1;
-      } else {
-        alpha = 0.25 * alpha_1;
-      }
-      alpha = std::min(alpha, longest);
-      for (int attempt = 0; attempt < 4; ++attempt) {
-        if (alpha != best_alpha) {
-          auto candidate = search.trial(direction, alpha, runs);
-          const double h = candidate ? net_cost(*candidate) : std::numeric_limits<double>::infinity();
-          if (h < best_h) {
-            best = std::move(candidate);
-            best_h = h;
-            best_alpha = alpha;
-          }
-        }
-        if (best_h < h0) break;
-        alpha = 0.5 * std::min(alpha, best_alpha);
-      }
-    }
-    if (!(best_h < h0)) {
+    auto line = line_minimum(
+        h0, slope, alpha_1, longest, [&](double alpha) { return search.trial(direction, alpha, runs); },
+        [&](const auto& trial) { return net_cost_of(trial.cost, trial.c); });
+    if (!line.point) {
       search.record(StepKind::optimization, 0.0, ctha, runs, search.seconds_since(start));
       observe(search.result().iterations.back());
       search.finish(
@@ -202,8 +178,8 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
           "no step along the projected gradient lowers the estimated net cost (CTHA " + std::to_string(ctha) + " deg)");
       break;
     }
-    search.adopt(std::move(*best));
-    search.record(StepKind::optimization, best_alpha * length, ctha, runs, search.seconds_since(start));
+    search.adopt(std::move(*line.point));
+    search.record(StepKind::optimization, line.alpha * length, ctha, runs, search.seconds_since(start));
     observe(search.result().iterations.back());
     last = StepKind::optimization;
   }

@@ -181,7 +181,9 @@ class Search {
 
   /// The linearized constraint correction from the current point: the minimum-norm step that
   /// zeroes the violated constraints' linearization (least squares when they cannot all be met),
-  /// then a one-dimensional minimization of P2 along it. Returns false when no trial lowers P2.
+  /// then a one-dimensional minimization of P2 along it; or, that failing (a nearly singular
+  /// linearization), the same search along the steepest descent of the linearized P2, `-A' c`,
+  /// at its exact linearized minimum. Returns false when no trial lowers P2.
   bool correct_constraints(const Scaled& d, std::size_t& runs, double& step) {
     std::vector<Eigen::Index> violated;
     for (std::size_t i = 0; i < specs().size(); ++i) {
@@ -191,15 +193,24 @@ class Search {
     step = 0.0;
     if (violated.empty()) return true;
     const Eigen::MatrixXd a = d.jacobian(violated, Eigen::all);
+    const Eigen::VectorXd c = c_(violated);
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(a);
     decomposition.setThreshold(kRankThreshold);
-    const Eigen::VectorXd correction = -decomposition.solve(Eigen::VectorXd(c_(violated)));
-    const Eigen::VectorXd direction = limited(correction);
-    // P2 along the ray, as if the constraints were linear: p2 (1 - alpha)^2 plus curvature.
+    if (search_p2(limited(-decomposition.solve(c)), runs, step)) return true;
+    const Eigen::VectorXd descent = -(a.transpose() * c);
+    const double along = (a * descent).squaredNorm();
+    return along > 0.0 && search_p2(limited(descent * (descent.squaredNorm() / along)), runs, step);
+  }
+
+  /// Moves to the lowest P2 found along `direction` (the full step first: accepted when it
+  /// removes three quarters of P2, as Newton's step does near a solution); false when none is lower.
+  bool search_p2(const Eigen::VectorXd& direction, std::size_t& runs, double& step) {
     const double p2_0 = p2_;
     auto best = trial(direction, 1.0, runs);
     double best_alpha = 1.0;
     if (!(best && best->p2 <= 0.25 * p2_0)) {
+      // P2 along the ray, as if the constraints were linear, is p2_0 (1 - alpha)^2: its curvature
+      // from the trial at 1 places the next.
       const double p2_1 = best ? best->p2 : std::numeric_limits<double>::infinity();
       double alpha = std::isfinite(p2_1) ? std::clamp(p2_0 / (p2_1 + p2_0), 0.05, 0.9) : 0.5;
       for (int attempt = 0; attempt < 5; ++attempt, alpha *= 0.5) {
