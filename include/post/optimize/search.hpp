@@ -133,6 +133,7 @@ class Search {
     }
     adopt(*make_trial(model.initial().cwiseQuotient(scale_), std::move(*first)));
     result_.status = SearchStatus::iteration_limit;
+    result_.trajectory_runs = 1;
     record(StepKind::start, 0.0, std::nullopt, 1, seconds_since(start));
   }
 
