@@ -26,7 +26,7 @@ SearchResult newton_raphson(const Model& model, const SearchOptions& options, Ob
       break;
     }
     if (iteration > options.max_iterations) break;
-    const auto start = Search<Policy, Model>::Clock::now();
+    const auto start = Search<Policy, Model>::cpu_now();
     std::size_t runs = 0;
     const auto d = search.sensitivities(runs);
     if (!d) break;

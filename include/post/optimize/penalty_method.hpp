@@ -48,7 +48,7 @@ SearchResult penalty_method(const Model& model, double penalty_weight, const Sea
   Eigen::MatrixXd metric = Eigen::MatrixXd::Identity(m, m);
   Eigen::VectorXd previous_gradient, previous_direction, previous_z;
   for (std::size_t iteration = 1; iteration <= options.max_iterations && !search.finished(); ++iteration) {
-    const auto start = Search<Policy, Model>::Clock::now();
+    const auto start = Search<Policy, Model>::cpu_now();
     std::size_t runs = 0;
     const auto d = search.sensitivities(runs);
     if (!d) break;

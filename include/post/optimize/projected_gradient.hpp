@@ -66,7 +66,7 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
   std::optional<std::pair<double, Eigen::VectorXd>> previous_pair_end;  // (cost, z)
   StepKind last = StepKind::start;
   for (std::size_t iteration = 1; iteration <= options.max_iterations && !search.finished(); ++iteration) {
-    const auto start = Search<Policy, Model>::Clock::now();
+    const auto start = Search<Policy, Model>::cpu_now();
     std::size_t runs = 0;
     const auto d = search.sensitivities(runs);
     if (!d) break;

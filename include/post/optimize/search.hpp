@@ -7,9 +7,9 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <utility>
@@ -83,10 +83,10 @@ struct IterationRecord {
   double p2 = 0.0;                 ///< seed eq. 38, at the new point
   std::optional<double> ctha_deg;  ///< seed eq. 39, for optimization steps
   Eigen::VectorXd controls;
-  Eigen::VectorXd errors;  ///< the weighted constraint errors
-  double step = 0.0;       ///< the scaled length of the step taken (infinity norm)
-  std::size_t runs = 0;    ///< trajectories this iteration cost
-  double cpu_seconds = 0.0;
+  Eigen::VectorXd errors;    ///< the weighted constraint errors
+  double step = 0.0;         ///< the scaled length of the step taken (infinity norm)
+  std::size_t runs = 0;      ///< trajectories this iteration cost
+  double cpu_seconds = 0.0;  ///< processor time of the iteration, all threads
 };
 
 /// \brief The result of a search: the best point found (the last, unless a later failure).
@@ -126,7 +126,7 @@ class Search {
     if (!(scale_.array() > 0.0).all() || !scale_.allFinite()) {
       throw InputError("a control's scale is not positive", "give each control a positive scale");
     }
-    const auto start = Clock::now();
+    const auto start = cpu_now();
     auto first = try_evaluate(model.initial());
     if (!first) {
       throw DomainError("the initial guess gives no trajectory: " + failure_, "start from controls that fly");
@@ -137,15 +137,12 @@ class Search {
     record(StepKind::start, 0.0, std::nullopt, 1, seconds_since(start));
   }
 
-  const Model& model() const { return model_; }
-  const SearchOptions& options() const { return options_; }
   const Eigen::VectorXd& z() const { return z_; }
   double p2() const { return p2_; }
   /// The objective times its weight: what the search minimizes.
   double cost() const { return sign_ * current_.evaluation.objective; }
   const Eigen::VectorXd& constraints() const { return c_; }
   const std::vector<ConstraintSpec>& specs() const { return model_.constraints(); }
-  std::size_t iteration() const { return result_.iterations.size(); }
 
   /// The scaled sensitivities at the current point: the gradient of the cost and the Jacobian
   /// of the normalized constraints, both in scaled controls. Empty when a perturbed run failed
@@ -297,10 +294,9 @@ class Search {
   /// projections: finite differences are not more accurate than about sqrt(eps).
   static constexpr double kRankThreshold = 1e-8;
 
-  using Clock = std::chrono::steady_clock;
-  static double seconds_since(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-  }
+  /// The processor time used so far (all threads), and the seconds of it since `start`.
+  static std::clock_t cpu_now() { return std::clock(); }
+  static double seconds_since(std::clock_t start) { return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC; }
 
   Eigen::VectorXd u(const Eigen::VectorXd& z) const { return z.cwiseProduct(scale_); }
 

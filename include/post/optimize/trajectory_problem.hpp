@@ -190,13 +190,13 @@ class TrajectoryProblem {
   const std::vector<PhaseInput<double>>& phases() const { return phases_; }
   const Simulator& simulator() const { return simulator_; }
 
-  /// The phases with the controls `u` (user units) applied.
+  /// The phases with the controls `u` (user units) applied, each to the phase it enters.
   std::vector<PhaseInput<double>> apply(const Eigen::VectorXd& u) const {
     std::vector<PhaseInput<double>> phases = phases_;
     for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
       const Control& c = formulation_.controls[j];
       const double value = u[static_cast<Eigen::Index>(j)] * c.unit;
-      std::visit([&](const auto& handle) { set(handle, c.name, value, phases); }, c.handle);
+      std::visit([&](const auto& handle) { set(handle, c.name, value, phases[entry_phase_[j]]); }, c.handle);
     }
     return phases;
   }
@@ -317,9 +317,8 @@ class TrajectoryProblem {
   }
 
   void set(const control::SteeringCoefficient& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    auto& polynomial =
-        law<SteeringPolynomial<double>>(phases[phase_index(h.phase, name)], h.channel, name, "steering polynomial");
+           PhaseInput<double>& phase) const {
+    auto& polynomial = law<SteeringPolynomial<double>>(phase, h.channel, name, "steering polynomial");
     if (h.power == 0) {
       polynomial.c0 = value;
     } else if (h.power <= polynomial.coefficients.size()) {
@@ -331,8 +330,8 @@ class TrajectoryProblem {
     }
   }
   void set(const control::SteeringTableValue& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    auto& table = law<SteeringTable<double>>(phases[phase_index(h.phase, name)], h.channel, name, "steering table");
+           PhaseInput<double>& phase) const {
+    auto& table = law<SteeringTable<double>>(phase, h.channel, name, "steering table");
     if (h.index >= table.table.values().size()) {
       throw InputError("the control " + name + " sets value " + std::to_string(h.index) + " of a table of " +
                            std::to_string(table.table.values().size()),
@@ -340,27 +339,22 @@ class TrajectoryProblem {
     }
     table.table.set_value(h.index, value);
   }
-  void set(const control::EndValue& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    phases[phase_index(h.phase, name)].end.value = value;
+  void set(const control::EndValue&, const std::string&, double value, PhaseInput<double>& phase) const {
+    phase.end.value = value;
   }
-  void set(const control::LaunchMass&, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    Stage<double>& stage = require_stage(phases.front(), name);
+  void set(const control::LaunchMass&, const std::string& name, double value, PhaseInput<double>& phase) const {
+    Stage<double>& stage = require_stage(phase, name);
     stage.structure_mass = value - stage.propellant_mass;
   }
-  void set(const control::StageStructure& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    require_stage(phases[phase_index(h.phase, name)], name).structure_mass = value;
+  void set(const control::StageStructure&, const std::string& name, double value, PhaseInput<double>& phase) const {
+    require_stage(phase, name).structure_mass = value;
   }
-  void set(const control::StagePropellant& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    require_stage(phases[phase_index(h.phase, name)], name).propellant_mass = value;
+  void set(const control::StagePropellant&, const std::string& name, double value, PhaseInput<double>& phase) const {
+    require_stage(phase, name).propellant_mass = value;
   }
-  void set(const control::Start&, const std::string&, double, std::vector<PhaseInput<double>>&) const {}
-  void set(const control::JettisonMass& h, const std::string& name, double value,
-           std::vector<PhaseInput<double>>& phases) const {
-    phases[phase_index(h.phase, name)].jettison_mass = value;
+  void set(const control::Start&, const std::string&, double, PhaseInput<double>&) const {}
+  void set(const control::JettisonMass&, const std::string&, double value, PhaseInput<double>& phase) const {
+    phase.jettison_mass = value;
   }
 
   static Stage<double>& require_stage(PhaseInput<double>& phase, const std::string& name) {
