@@ -1,5 +1,5 @@
 # One program per capability; each writes its results (CSV/JSON) and a plot.
-foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting)
+foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post::post post_project_options)
 endforeach()
@@ -26,6 +26,13 @@ if(POST_BUILD_TESTS)
   set_tests_properties(example_ascent_optimization_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*profile.csv")
   add_test(NAME example_entry_targeting_json COMMAND entry_targeting --json)
   set_tests_properties(example_entry_targeting_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"converged\"")
+  add_test(NAME example_cruise_point_performance_json COMMAND cruise_point_performance --json)
+  set_tests_properties(example_cruise_point_performance_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"status\": \"converged\", \"iterations\": [0-9]+, \"trajectory_runs\"")
+  add_test(NAME example_cruise_point_performance_files
+    COMMAND cruise_point_performance --output-dir ${CMAKE_CURRENT_BINARY_DIR}/cruise_point_performance_output)
+  set_tests_properties(example_cruise_point_performance_files PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*search.json.*wrote .*envelope.csv")
   add_test(NAME example_ascent_optimization_bad_threads COMMAND ascent_optimization --threads two)
   set_tests_properties(example_ascent_optimization_bad_threads PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -4,8 +4,9 @@
 // weight as controls (examples/ascent_optimization_case.hpp).
 //
 // Without --json it prints POST's iteration summary as it goes, then the optimum, and writes the
-// iterations (CSV), the optimal trajectory's profile (CSV) and plots (PNG) into the output
-// folder. With --json it prints one JSON object with the result.
+// iterations (CSV), the whole search with its detailed trace (JSON), the optimal trajectory's
+// profile (CSV) and plots (PNG) into the output folder. With --json it prints one JSON object
+// with the result.
 
 #include <post/core/units.hpp>
 #include <post/io/print_block.hpp>
@@ -20,6 +21,7 @@
 
 #include "ascent_optimization_case.hpp"
 #include "example_output.hpp"
+#include "search_output.hpp"
 
 namespace {
 
@@ -27,25 +29,13 @@ using namespace ascent_optimization;
 
 constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
-const char* kind_name(post::StepKind kind) {
-  switch (kind) {
-    case post::StepKind::start:
-      return "start";
-    case post::StepKind::constraint:
-      return "constraint";
-    case post::StepKind::optimization:
-      return "optimization";
-  }
-  return "?";
-}
-
 void print_iteration(const post::IterationRecord& r) {
   if (r.iteration == 0) {
     std::printf("%4s %-12s %14s %12s %10s %9s %5s %9s\n", "iter", "step", "W_BO, lb", "P2", "CTHA, deg", "|du|/s",
                 "runs", "cpu, ms");
   }
   const std::string ctha = r.ctha_deg ? std::to_string(*r.ctha_deg).substr(0, 9) : "---";
-  std::printf("%4zu %-12s %14.1f %12.4g %10s %9.2e %5zu %9.2f\n", r.iteration, kind_name(r.kind),
+  std::printf("%4zu %-12s %14.1f %12.4g %10s %9.2e %5zu %9.2f\n", r.iteration, post::to_string(r.kind),
               r.objective / kPoundForce, r.p2, ctha.c_str(), r.step, r.runs, r.cpu_seconds * 1e3);
   std::fflush(stdout);
 }
@@ -77,23 +67,7 @@ void print_json(const post::SearchResult& result, const Problem& problem) {
 }
 
 int write_outputs(const post::SearchResult& result, const Problem& problem, const std::filesystem::path& folder) {
-  std::filesystem::create_directories(folder);
-  {
-    std::ofstream csv(folder / "iterations.csv");
-    csv << "iteration,step,burnout_weight_lb,p2,ctha_deg,scaled_step,runs,cpu_s";
-    for (std::size_t j = 0; j < problem.control_count(); ++j)
-      csv << ',' << problem.control_name(j);
-    csv << '\n';
-    for (const auto& r : result.iterations) {
-      csv << r.iteration << ',' << kind_name(r.kind) << ',' << example::shortest(r.objective / kPoundForce) << ','
-          << example::shortest(r.p2) << ',' << (r.ctha_deg ? example::shortest(*r.ctha_deg) : "") << ','
-          << example::shortest(r.step) << ',' << r.runs << ',' << example::shortest(r.cpu_seconds);
-      for (const double u : r.controls)
-        csv << ',' << example::shortest(u);
-      csv << '\n';
-    }
-  }
-  std::cout << "wrote " << (folder / "iterations.csv").string() << '\n';
+  example::write_search(folder, result, problem, "burnout_weight_lb", kPoundForce);
   const post::SimulationResult optimal = problem.evaluate(result.controls).result;
   {
     std::ofstream csv(folder / "profile.csv");
@@ -128,8 +102,9 @@ int main(int argc, char** argv) {
       argc, argv, "ascent_optimization",
       "usage: ascent_optimization [--output-dir DIR] [--threads N] [--json]\n"
       "Solves the seed's Example 1 from a far guess; prints the iteration summary and writes\n"
-      "DIR/iterations.csv, DIR/profile.csv and DIR/ascent_optimization.png (DIR defaults to\n"
-      "ascent_optimization_output), or with --json prints the result as one JSON object.\n",
+      "DIR/iterations.csv, DIR/search.json (the search with its detailed trace), DIR/profile.csv\n"
+      "and DIR/ascent_optimization.png (DIR defaults to ascent_optimization_output), or with\n"
+      "--json prints the result as one JSON object.\n",
       line, [&](const std::string& argument, const auto& next) {
         if (argument != "--threads") return false;
         const auto n = next();
@@ -150,7 +125,9 @@ int main(int argc, char** argv) {
       std::cout << "Example 1: maximize the burnout weight; h = 303805 ft, V_I = 25853 ft/s, gamma_I = 0 at "
                    "burnout;\ncontrols: 8 pitch rates and the launch weight, from a far guess.\n\n";
     }
-    const auto result = post::projected_gradient(problem, options(threads), [&](const post::IterationRecord& r) {
+    post::SearchOptions settings = options(threads);
+    settings.trace = !line.json;
+    const auto result = post::projected_gradient(problem, settings, [&](const post::IterationRecord& r) {
       if (!line.json) print_iteration(r);
     });
     if (line.json) {

@@ -3,12 +3,13 @@
 // options), the shortest round-trip decimal of a double for JSON, and drawing a gnuplot script
 // into a PNG inside the output folder.
 
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
+
+#include <post/io/json.hpp>
 
 namespace example {
 
@@ -51,11 +52,9 @@ std::optional<int> parse(int argc, char** argv, const std::string& program, cons
   return std::nullopt;
 }
 
-/// The shortest decimal that reads back as the same double.
+/// The shortest decimal that reads back as the same double (`null` when not finite).
 inline std::string shortest(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return post::json_number(value);
 }
 
 /// Runs `gnuplot script` in `folder` (so that no path needs quoting for the shell) and reports

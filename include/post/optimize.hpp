@@ -10,6 +10,7 @@
 #include "post/optimize/penalty_method.hpp"
 #include "post/optimize/projected_gradient.hpp"
 #include "post/optimize/search.hpp"
+#include "post/optimize/search_json.hpp"
 #include "post/optimize/sensitivities.hpp"
 #include "post/optimize/thread_pool.hpp"
 #include "post/optimize/trajectory_problem.hpp"

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <ctime>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -36,6 +37,9 @@ struct SearchOptions {
   /// The first optimization step in scaled controls, before the Davidon metric has learned a scale.
   double first_optimization_step = 0.05;
   std::size_t threads = 1;  ///< threads for the perturbed runs
+  /// Keep the detailed trace (`SearchResult::trace`): every trial and every set of sensitivities,
+  /// in the order the search made them.
+  bool trace = false;
 
   const SearchOptions& validate() const {
     if (!(cost_tolerance > 0.0 && control_tolerance > 0.0 && p2_tolerance > 0.0 && max_step > 0.0 &&
@@ -75,6 +79,18 @@ inline const char* to_string(SearchStatus status) {
 /// \brief What kind of step an iteration took.
 enum class StepKind { start, constraint, optimization };
 
+inline const char* to_string(StepKind kind) {
+  switch (kind) {
+    case StepKind::start:
+      return "start";
+    case StepKind::constraint:
+      return "constraint";
+    case StepKind::optimization:
+      break;
+  }
+  return "optimization";
+}
+
 /// \brief One iteration, as POST's iteration summary prints it.
 struct IterationRecord {
   std::size_t iteration = 0;
@@ -89,6 +105,38 @@ struct IterationRecord {
   double cpu_seconds = 0.0;  ///< processor time of the iteration, all threads
 };
 
+/// \brief An entry of the detailed trace: what the search flew, in the order it flew it.
+struct TraceEntry {
+  enum class Kind {
+    start,          ///< the initial guess
+    sensitivities,  ///< the perturbed runs about the current point
+    trial,          ///< a point tried by a one-dimensional search
+  };
+  Kind kind = Kind::start;
+  std::size_t iteration = 0;                                    ///< the iteration under way (0: the start)
+  std::size_t runs = 0;                                         ///< trajectories flown
+  double alpha = 0.0;                                           ///< a trial's fraction of its search direction
+  Eigen::VectorXd controls;                                     ///< the start's or trial's controls
+  double objective = std::numeric_limits<double>::quiet_NaN();  ///< unweighted; NaN when the run failed
+  double p2 = std::numeric_limits<double>::quiet_NaN();         ///< NaN when the run failed
+  std::string failure;                                          ///< why a trial's run failed, or empty
+  /// The sensitivities d objective / du and d dependent_i / du_j (SI per user unit of u).
+  Eigen::VectorXd gradient;
+  Eigen::MatrixXd jacobian;
+};
+
+inline const char* to_string(TraceEntry::Kind kind) {
+  switch (kind) {
+    case TraceEntry::Kind::start:
+      return "start";
+    case TraceEntry::Kind::sensitivities:
+      return "sensitivities";
+    case TraceEntry::Kind::trial:
+      break;
+  }
+  return "trial";
+}
+
 /// \brief The result of a search: the best point found (the last, unless a later failure).
 struct SearchResult {
   SearchStatus status = SearchStatus::failed;
@@ -99,6 +147,7 @@ struct SearchResult {
   std::optional<double> ctha_deg;
   std::vector<IterationRecord> iterations;
   std::size_t trajectory_runs = 0;
+  std::vector<TraceEntry> trace;  ///< when `SearchOptions::trace`
 };
 
 /// \brief The state of a search in scaled controls z = u / scale, with the model's sensitivities,
@@ -134,6 +183,10 @@ class Search {
     adopt(*make_trial(model.initial().cwiseQuotient(scale_), std::move(*first)));
     result_.status = SearchStatus::iteration_limit;
     result_.trajectory_runs = 1;
+    if (options_.trace) {
+      result_.trace.push_back(
+          {.runs = 1, .controls = model.initial(), .objective = current_.evaluation.objective, .p2 = p2_});
+    }
     record(StepKind::start, 0.0, std::nullopt, 1, seconds_since(start));
   }
 
@@ -162,6 +215,14 @@ class Search {
     runs += s.runs;
     result_.trajectory_runs += s.runs;
     perturbation_ = s.next_perturbations;
+    if (options_.trace) {
+      result_.trace.push_back({.kind = TraceEntry::Kind::sensitivities,
+                               .iteration = result_.iterations.size(),
+                               .runs = s.runs,
+                               .controls = u(z_),
+                               .gradient = s.gradient,
+                               .jacobian = s.jacobian});
+    }
     Scaled scaled{sign_ * s.gradient.cwiseProduct(scale_), s.jacobian * scale_.asDiagonal()};
     const std::vector<ConstraintSpec>& specs = model_.constraints();
     for (std::size_t i = 0; i < specs.size(); ++i) {
@@ -239,8 +300,23 @@ class Search {
     ++result_.trajectory_runs;
     const Eigen::VectorXd z = z_ + alpha * direction;
     auto nominal = try_evaluate(u(z));
-    if (!nominal) return std::nullopt;
-    return make_trial(z, std::move(*nominal));
+    std::optional<Trial> t;
+    if (nominal) t = make_trial(z, std::move(*nominal));
+    if (options_.trace) {
+      TraceEntry entry{.kind = TraceEntry::Kind::trial,
+                       .iteration = result_.iterations.size(),
+                       .runs = 1,
+                       .alpha = alpha,
+                       .controls = u(z)};
+      if (t) {
+        entry.objective = t->nominal.evaluation.objective;
+        entry.p2 = t->p2;
+      } else {
+        entry.failure = failure_;
+      }
+      result_.trace.push_back(std::move(entry));
+    }
+    return t;
   }
 
   /// Moves the search to `t`.

@@ -74,11 +74,20 @@ struct SteeringTableValue {
   std::size_t index = 0;
 };
 
+/// The table multiplier of an aerodynamic coefficient of the stage a phase gives: coefficient 0
+/// (C_D or C_A), 1 (C_L or C_N) or 2 (C_Y), and for coefficient sums the term (seed eq. 16's
+/// multipliers).
+struct AerodynamicMultiplier {
+  std::string phase;
+  std::size_t coefficient = 0;
+  std::size_t term = 0;
+};
+
 }  // namespace control
 
-using ControlHandle =
-    std::variant<control::SteeringCoefficient, control::EndValue, control::LaunchMass, control::StageStructure,
-                 control::StagePropellant, control::JettisonMass, control::Start, control::SteeringTableValue>;
+using ControlHandle = std::variant<control::SteeringCoefficient, control::EndValue, control::LaunchMass,
+                                   control::StageStructure, control::StagePropellant, control::JettisonMass,
+                                   control::Start, control::SteeringTableValue, control::AerodynamicMultiplier>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
 /// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
@@ -357,9 +366,29 @@ class TrajectoryProblem {
     phase.jettison_mass = value;
   }
 
+  void set(const control::AerodynamicMultiplier& h, const std::string& name, double value,
+           PhaseInput<double>& phase) const {
+    Stage<double>& stage = require_stage(phase, name);
+    if (!stage.aerodynamics) {
+      throw InputError("the control " + name + " sets an aerodynamic multiplier, but the stage phase '" + phase.name +
+                           "' gives has no aerodynamics",
+                       "point it at a phase whose stage has aerodynamic tables");
+    }
+    if (auto* tables = std::get_if<LiftDragAerodynamics<double>>(&*stage.aerodynamics)) {
+      if (h.coefficient > 1 || h.term != 0) {
+        throw InputError("the control " + name + " sets coefficient " + std::to_string(h.coefficient) + ", term " +
+                             std::to_string(h.term) + " of lift/drag tables",
+                         "give coefficient 0 (drag) or 1 (lift), term 0");
+      }
+      h.coefficient == 0 ? tables->set_drag_multiplier(value) : tables->set_lift_multiplier(value);
+    } else {
+      std::get<CoefficientAerodynamics>(*stage.aerodynamics).set_multiplier(h.coefficient, h.term, value);
+    }
+  }
+
   static Stage<double>& require_stage(PhaseInput<double>& phase, const std::string& name) {
     if (!phase.stage) {
-      throw InputError("the control " + name + " sets a stage mass, but phase '" + phase.name + "' gives no stage",
+      throw InputError("the control " + name + " acts on a stage, but phase '" + phase.name + "' gives no stage",
                        "point it at a phase that gives a stage");
     }
     return *phase.stage;

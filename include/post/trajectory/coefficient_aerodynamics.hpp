@@ -88,6 +88,18 @@ class CoefficientAerodynamics {
     return false;
   }
 
+  /// \brief Sets the table multiplier of term `term` of coefficient `coefficient` (0: C_A or
+  /// C_D, 1: C_N or C_L, 2: C_Y), as POST's input or the optimizer does.
+  void set_multiplier(std::size_t coefficient, std::size_t term, double multiplier) {
+    if (coefficient >= 3 || term >= coefficients_[coefficient].size()) {
+      throw InputError("there is no term " + std::to_string(term + 1) + " of aerodynamic coefficient " +
+                           std::to_string(coefficient + 1) + " (it has " +
+                           std::to_string(coefficient < 3 ? coefficients_[coefficient].size() : 0) + " terms)",
+                       "give a coefficient from 0 to 2 and one of its terms");
+    }
+    std::visit([&](auto& table) { table.set_multiplier(multiplier); }, coefficients_[coefficient][term].table);
+  }
+
  private:
   struct Term {
     std::variant<Table<0>, Table<1>, Table<2>, Table<3>> table;
@@ -116,7 +128,8 @@ class CoefficientAerodynamics {
     const FlightVariableInfo& info = find_flight_variable(name);
     const auto f = info.field;
     if (f == &FlightVariables::thrust || f == &FlightVariables::mass_flow || f == &FlightVariables::throttle ||
-        f == &FlightVariables::sensed_acceleration) {
+        f == &FlightVariables::sensed_acceleration || f == &FlightVariables::relative_speed_rate ||
+        f == &FlightVariables::relative_flight_path_angle_rate) {
       throw InputError(where + " depends on '" + name + "', which is computed from the aerodynamic force",
                        "use a variable known before the forces (Mach, angle of attack, altitude, ...)");
     }

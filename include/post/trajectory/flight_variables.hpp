@@ -20,36 +20,38 @@ namespace post {
 /// angles in rad). The struct is reflected (Boost.Hana), so names are checked against
 /// `kFlightVariableInfo` at compile time.
 struct FlightVariables {
-  BOOST_HANA_DEFINE_STRUCT(FlightVariables, (double, time),       // s
-                           (double, time_since_event),            // s, since the phase's start event
-                           (double, mass),                        // kg
-                           (double, weight),                      // N, mass times g0
-                           (double, propellant_mass),             // kg remaining in the stage
-                           (double, propellant_consumed),         // kg by the counted engines (seed eq. 9)
-                           (double, altitude),                    // m above the oblate surface, radial
-                           (double, geocentric_latitude),         // rad
-                           (double, longitude),                   // rad, planet-fixed, east
-                           (double, inertial_speed),              // m/s
-                           (double, relative_speed),              // m/s, Earth-relative
-                           (double, atmosphere_speed),            // m/s, relative to the air (winds)
-                           (double, inertial_flight_path_angle),  // rad, above the local horizontal
-                           (double, relative_flight_path_angle),  // rad
-                           (double, altitude_rate),               // m/s, radial
-                           (double, mach),                        // -
-                           (double, dynamic_pressure),            // Pa
-                           (double, angle_of_attack),             // rad
-                           (double, sideslip_angle),              // rad
-                           (double, bank_angle),                  // rad, about the air-relative velocity
-                           (double, pressure),                    // Pa
-                           (double, temperature),                 // K
-                           (double, density),                     // kg/m^3
-                           (double, thrust),                      // N, magnitude
-                           (double, mass_flow),                   // kg/s, positive when burning
-                           (double, throttle),                    // -
-                           (double, sensed_acceleration),         // m/s^2, magnitude of (thrust + aero)/m
-                           (double, pitch),                       // rad, inertial Euler pitch
-                           (double, yaw),                         // rad, inertial Euler yaw
-                           (double, roll));                       // rad, inertial Euler roll
+  BOOST_HANA_DEFINE_STRUCT(FlightVariables, (double, time),            // s
+                           (double, time_since_event),                 // s, since the phase's start event
+                           (double, mass),                             // kg
+                           (double, weight),                           // N, mass times g0
+                           (double, propellant_mass),                  // kg remaining in the stage
+                           (double, propellant_consumed),              // kg by the counted engines (seed eq. 9)
+                           (double, altitude),                         // m above the oblate surface, radial
+                           (double, geocentric_latitude),              // rad
+                           (double, longitude),                        // rad, planet-fixed, east
+                           (double, inertial_speed),                   // m/s
+                           (double, relative_speed),                   // m/s, Earth-relative
+                           (double, atmosphere_speed),                 // m/s, relative to the air (winds)
+                           (double, inertial_flight_path_angle),       // rad, above the local horizontal
+                           (double, relative_flight_path_angle),       // rad
+                           (double, altitude_rate),                    // m/s, radial
+                           (double, relative_speed_rate),              // m/s^2, d|V_R|/dt
+                           (double, relative_flight_path_angle_rate),  // rad/s, d gamma_R/dt
+                           (double, mach),                             // -
+                           (double, dynamic_pressure),                 // Pa
+                           (double, angle_of_attack),                  // rad
+                           (double, sideslip_angle),                   // rad
+                           (double, bank_angle),                       // rad, about the air-relative velocity
+                           (double, pressure),                         // Pa
+                           (double, temperature),                      // K
+                           (double, density),                          // kg/m^3
+                           (double, thrust),                           // N, magnitude
+                           (double, mass_flow),                        // kg/s, positive when burning
+                           (double, throttle),                         // -
+                           (double, sensed_acceleration),              // m/s^2, magnitude of (thrust + aero)/m
+                           (double, pitch),                            // rad, inertial Euler pitch
+                           (double, yaw),                              // rad, inertial Euler yaw
+                           (double, roll));                            // rad, inertial Euler roll
 };
 
 /// \brief A dictionary entry: descriptive name, POST's short name (empty where this dictionary
@@ -64,7 +66,7 @@ struct FlightVariableInfo {
 };
 
 /// \brief The dictionary, in the order of the fields.
-inline constexpr std::array<FlightVariableInfo, 30> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo, 32> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables::time_since_event},
     {"mass", "", Dimension::mass, &FlightVariables::mass},
@@ -80,6 +82,9 @@ inline constexpr std::array<FlightVariableInfo, 30> kFlightVariableInfo{{
     {"inertial_flight_path_angle", "GAMMAI", Dimension::angle, &FlightVariables::inertial_flight_path_angle},
     {"relative_flight_path_angle", "GAMMAR", Dimension::angle, &FlightVariables::relative_flight_path_angle},
     {"altitude_rate", "", Dimension::speed, &FlightVariables::altitude_rate},
+    {"relative_speed_rate", "", Dimension::acceleration, &FlightVariables::relative_speed_rate, false},
+    {"relative_flight_path_angle_rate", "", Dimension::angular_rate, &FlightVariables::relative_flight_path_angle_rate,
+     false},
     {"mach", "MACH", Dimension::dimensionless, &FlightVariables::mach},
     {"dynamic_pressure", "DYNP", Dimension::pressure, &FlightVariables::dynamic_pressure},
     {"angle_of_attack", "ALPHA", Dimension::angle, &FlightVariables::angle_of_attack, false},

@@ -34,6 +34,7 @@
 #include "post/planet/wind.hpp"
 #include "post/trajectory/attitude_frames.hpp"
 #include "post/trajectory/find_event.hpp"
+#include "post/trajectory/flight_path_rates.hpp"
 #include "post/trajectory/flight_variables.hpp"
 #include "post/trajectory/phase.hpp"
 #include "post/trajectory/simulation_options.hpp"
@@ -315,6 +316,9 @@ class Simulator {
       known.thrust = throttle * full_thrust.norm();
       known.mass_flow = mass_flow;
       known.sensed_acceleration = force.norm() / x.mass;
+      const FlightPathRates<double> rates = flight_path_rates(planet_, x.position, x.velocity, acceleration);
+      known.relative_speed_rate = rates.relative_speed_rate;
+      known.relative_flight_path_angle_rate = rates.relative_flight_path_angle_rate;
     }
     return {x.velocity, acceleration, -mass_flow};
   }

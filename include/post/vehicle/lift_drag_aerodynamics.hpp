@@ -30,6 +30,9 @@ class LiftDragAerodynamics {
   const T& reference_area() const { return reference_area_; }
   const Table<2, T>& drag() const { return drag_; }
   const Table<2, T>& lift() const { return lift_; }
+  /// \brief Sets the drag or lift table's multiplier, as POST's input or the optimizer does.
+  void set_drag_multiplier(const T& multiplier) { drag_.set_multiplier(multiplier); }
+  void set_lift_multiplier(const T& multiplier) { lift_.set_multiplier(multiplier); }
 
   /// \brief Force (N) in body axes at dynamic pressure `q` (Pa), angle of attack `alpha` (rad)
   /// and Mach number `mach`.
