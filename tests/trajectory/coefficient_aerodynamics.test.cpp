@@ -65,7 +65,7 @@ TEST_CASE("coefficient terms that cannot be evaluated are refused") {
                        doctest::Contains("names 0 arguments for a 1-D table"), post::InputError);
   CHECK_THROWS_WITH_AS(
       post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0, {{t, {"throttle"}, ""}}, {}),
-      doctest::Contains("computed from the aerodynamic force"), post::InputError);
+      doctest::Contains("computed from the forces"), post::InputError);
   CHECK_THROWS_WITH_AS(
       post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0, {{t, {"MACHH"}, ""}}, {}),
       doctest::Contains("unknown variable 'MACHH'"), post::InputError);

@@ -93,6 +93,31 @@ TEST_CASE("a repeating event occurs at every listed value, in order") {
   CHECK(result.final.state.mass == doctest::Approx(kStartMass - 40.0 * kMassFlow - 700.0).epsilon(1e-13));
 }
 
+TEST_CASE("time references run at their rates from the event that last set them, and events fire on them") {
+  // At t = 10 s TIMRF1 is reset to 0 at rate 2 and TIMRF3 slowed to rate 0.5; TIMRF2 runs on
+  // with the clock. The phase ends when TIMRF1 reaches 6 (t = 13 s); a repeating event fires at
+  // TIMRF1 = 1, 2, 3 (t = 10.5, 11, 11.5 s).
+  post::PhaseInput<> first{.name = "first", .stage = test_stage(), .step = 0.3, .end = {"time", 10.0}};
+  post::PhaseInput<> second{.name = "second", .end = {"TIMRF1", 6.0}};
+  second.time_references[0] = post::TimeReference<double>{.value = 0.0, .rate = 2.0};
+  second.time_references[2] = post::TimeReference<double>{.rate = 0.5};
+  second.interrupts.push_back({"mark", post::EventKind::roving, "time_reference_1", {1.0, 2.0, 3.0}, {}});
+  const auto result = simulator().run({first, second}, tight());
+  const auto& end = result.final.variables;
+  CHECK(end.time == doctest::Approx(13.0).epsilon(1e-12));
+  CHECK(end.time_reference_1 == doctest::Approx(6.0).epsilon(1e-9));
+  CHECK(end.time_reference_2 == doctest::Approx(13.0).epsilon(1e-12));
+  CHECK(end.time_reference_3 == doctest::Approx(11.5).epsilon(1e-12));
+  REQUIRE(result.events.size() == 4);  // the start of "second", then the three marks
+  for (std::size_t i = 0; i < 3; ++i) {
+    CAPTURE(i);
+    CHECK(result.events[i + 1].before.variables.time ==
+          doctest::Approx(10.5 + 0.5 * static_cast<double>(i)).epsilon(1e-12));
+  }
+  second.time_references[1] = post::TimeReference<double>{.value = std::nan("")};
+  CHECK_THROWS_WITH_AS(simulator().run({first, second}), doctest::Contains("time reference 2"), post::InputError);
+}
+
 TEST_CASE("secondary events: any may occur first, it cancels those listed before it, and a primary cancels all") {
   post::PhaseInput<> first{.name = "first", .stage = test_stage(), .step = 0.5, .end = {"inertial_speed", 2000.0}};
   // Listed first but reached later: cancelled when "second" occurs at 1000 m/s.

@@ -10,14 +10,19 @@
 
 TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in order") {
   namespace hana = boost::hana;
-  constexpr auto kKeys = hana::keys(post::FlightVariables{});
-  static_assert(decltype(hana::size(kKeys))::value == post::kFlightVariableInfo.size());
+  constexpr auto kBefore = hana::keys(post::VariablesBeforeAttitude{});
+  constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude{});
+  static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value ==
+                post::kFlightVariableInfo.size());
   std::size_t i = 0;
-  hana::for_each(kKeys, [&](auto key) {
+  const auto check = [&](auto key, bool before_attitude) {
     CAPTURE(i);
     CHECK(std::string(hana::to<const char*>(key)) == post::kFlightVariableInfo[i].name);
+    CHECK(post::kFlightVariableInfo[i].before_attitude == before_attitude);
     ++i;
-  });
+  };
+  hana::for_each(kBefore, [&](auto key) { check(key, true); });
+  hana::for_each(kAfter, [&](auto key) { check(key, false); });
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {

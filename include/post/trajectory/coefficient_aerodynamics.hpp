@@ -18,6 +18,7 @@
 #include "post/core/table.hpp"
 #include "post/core/vector.hpp"
 #include "post/trajectory/flight_variables.hpp"
+#include "post/trajectory/variable_table.hpp"
 #include "post/vehicle/aerodynamic_force.hpp"
 
 namespace post {
@@ -28,7 +29,7 @@ namespace post {
 /// mnemonic multiplier: `C_A = C_A0(M) + C_A_alpha(M) alpha` is two terms, the second with
 /// multiplier "angle_of_attack").
 struct CoefficientTerm {
-  std::variant<Table<0>, Table<1>, Table<2>, Table<3>> table;
+  VariableTable::Tables table;
   std::vector<std::string> arguments;
   std::string multiplier;
 };
@@ -80,9 +81,7 @@ class CoefficientAerodynamics {
   bool uses(double FlightVariables::*variable) const {
     for (const auto& terms : coefficients_) {
       for (const Term& term : terms) {
-        if (term.multiplier == variable ||
-            std::find(term.argument.begin(), term.argument.end(), variable) != term.argument.end())
-          return true;
+        if (term.multiplier == variable || term.table.uses(variable)) return true;
       }
     }
     return false;
@@ -97,62 +96,25 @@ class CoefficientAerodynamics {
                            std::to_string(coefficient < 3 ? coefficients_[coefficient].size() : 0) + " terms)",
                        "give a coefficient from 0 to 2 and one of its terms");
     }
-    std::visit([&](auto& table) { table.set_multiplier(multiplier); }, coefficients_[coefficient][term].table);
+    coefficients_[coefficient][term].table.set_multiplier(multiplier);
   }
 
  private:
   struct Term {
-    std::variant<Table<0>, Table<1>, Table<2>, Table<3>> table;
-    std::array<double FlightVariables::*, 3> argument{};
+    VariableTable table;
     double FlightVariables::*multiplier = nullptr;
 
-    double value(const FlightVariables& v) const {
-      const double table_value = std::visit(
-          [&](const auto& t) {
-            constexpr std::size_t n = std::decay_t<decltype(t)>::dimensions;
-            if constexpr (n == 0)
-              return t();
-            else if constexpr (n == 1)
-              return t(v.*argument[0]);
-            else if constexpr (n == 2)
-              return t(v.*argument[0], v.*argument[1]);
-            else
-              return t(v.*argument[0], v.*argument[1], v.*argument[2]);
-          },
-          table);
-      return multiplier ? table_value * (v.*multiplier) : table_value;
-    }
+    double value(const FlightVariables& v) const { return multiplier ? table(v) * (v.*multiplier) : table(v); }
   };
-
-  static double FlightVariables::*field(const std::string& name, const std::string& where) {
-    const FlightVariableInfo& info = find_flight_variable(name);
-    const auto f = info.field;
-    if (f == &FlightVariables::thrust || f == &FlightVariables::mass_flow || f == &FlightVariables::throttle ||
-        f == &FlightVariables::sensed_acceleration || f == &FlightVariables::relative_speed_rate ||
-        f == &FlightVariables::relative_flight_path_angle_rate) {
-      throw InputError(where + " depends on '" + name + "', which is computed from the aerodynamic force",
-                       "use a variable known before the forces (Mach, angle of attack, altitude, ...)");
-    }
-    return f;
-  }
 
   static std::vector<Term> resolve(std::vector<CoefficientTerm> terms, const std::string& which) {
     std::vector<Term> resolved;
     for (std::size_t k = 0; k < terms.size(); ++k) {
       CoefficientTerm& term = terms[k];
       const std::string where = which + ", term " + std::to_string(k + 1);
-      const std::size_t dimensions =
-          std::visit([](const auto& t) { return std::decay_t<decltype(t)>::dimensions; }, term.table);
-      if (term.arguments.size() != dimensions) {
-        throw InputError(where + " names " + std::to_string(term.arguments.size()) + " arguments for a " +
-                             std::to_string(dimensions) + "-D table",
-                         "name one dictionary variable per table dimension");
-      }
-      Term r{std::move(term.table), {}, nullptr};
-      for (std::size_t a = 0; a < dimensions; ++a)
-        r.argument[a] = field(term.arguments[a], where);
-      if (!term.multiplier.empty()) r.multiplier = field(term.multiplier, where);
-      resolved.push_back(std::move(r));
+      resolved.push_back(
+          {VariableTable(std::move(term.table), term.arguments, where),
+           term.multiplier.empty() ? nullptr : VariableTable::known_before_forces(term.multiplier, where)});
     }
     return resolved;
   }

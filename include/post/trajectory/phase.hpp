@@ -3,6 +3,7 @@
 /// \brief The input of one trajectory phase and of the events that interrupt it. Only what an
 /// event gives changes there; everything else carries over from before (POST's rule).
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -16,6 +17,8 @@
 #include "post/integrate/dormand_prince54.hpp"
 #include "post/integrate/rk4.hpp"
 #include "post/integrate/step_control.hpp"
+#include "post/trajectory/acceleration_steering.hpp"
+#include "post/trajectory/aeroheating.hpp"
 #include "post/trajectory/coefficient_aerodynamics.hpp"
 #include "post/vehicle/engine.hpp"
 #include "post/vehicle/lift_drag_aerodynamics.hpp"
@@ -62,6 +65,15 @@ enum class AttitudeAngles {
   /// z_wind in the vertical plane through it (pointing down) at zero bank.
   aerodynamic,
   inertial_aerodynamic,  ///< the same angles from the inertial velocity
+};
+
+/// \brief A change of one of POST's time references (TIMRF1-3): `value(t) = v_e + rate (t - t_e)`
+/// from the event at t_e where it was last changed. A reference not changed at an event runs on.
+/// Each starts at 0 with rate 1.
+template <Scalar T>
+struct TimeReference {
+  std::optional<T> value;  ///< the value at this event, s; none: the value it has run to
+  std::optional<T> rate;   ///< s/s; none: the rate in force
 };
 
 /// \brief A constraint that holds the vehicle on the ground (seed Table 9).
@@ -136,7 +148,10 @@ struct PhaseInput {
   std::optional<SteeringLaw<T>> pitch;            ///< pitch angle, or angle of attack, rad
   std::optional<SteeringLaw<T>> yaw;              ///< yaw angle, or sideslip, rad
   std::optional<SteeringLaw<T>> roll;             ///< roll angle, or bank, rad
-  std::optional<T> jettison_mass;                 ///< structure dropped at the start event, kg
+  /// Generalized acceleration steering: the channels' laws give Newton's starting guess; an
+  /// empty system returns to the laws.
+  std::optional<AccelerationSteering> acceleration_steering;
+  std::optional<T> jettison_mass;  ///< structure dropped at the start event, kg
   /// Or the jettison of seed eq. 10, `W_jett = W_p^1 (1/lambda - 1)`, with the stage mass
   /// fraction lambda from this table of the stage's initial propellant mass W_p^1 (kg).
   std::optional<Table<1, T>> jettison_mass_fraction;
@@ -148,6 +163,9 @@ struct PhaseInput {
   std::optional<PhaseIntegrator> integrator;   ///< RK4 (default), adaptive, Adams, Encke, Laplace
   std::optional<T> step;                       ///< integration step, s
   std::optional<T> max_acceleration;           ///< sensed-acceleration limit, m/s^2; <= 0: none
+  std::optional<Aeroheating> heating;          ///< the heat rate model and TPS panels
+  /// Changes of the time references `time_reference_1` to `_3` (TIMRF1-3) at the start event.
+  std::array<std::optional<TimeReference<T>>, 3> time_references{};
   EndCriterion<T> end;
   std::vector<InterruptEvent<T>> interrupts;  ///< secondary and roving events armed here
 };

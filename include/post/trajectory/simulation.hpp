@@ -2,6 +2,8 @@
 /// \file
 /// \brief A 3DOF trajectory run phase by phase between events (seed, "Trajectory Simulation").
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,6 +34,7 @@
 #include "post/planet/planet.hpp"
 #include "post/planet/planet_frames.hpp"
 #include "post/planet/wind.hpp"
+#include "post/trajectory/acceleration_steering.hpp"
 #include "post/trajectory/attitude_frames.hpp"
 #include "post/trajectory/find_event.hpp"
 #include "post/trajectory/flight_path_rates.hpp"
@@ -110,12 +113,19 @@ class Simulator {
     AttitudeAngles attitude = AttitudeAngles::inertial_euler;
     GroundConstraint constraint = GroundConstraint::none;
     PhaseIntegrator integrator = FixedStepRk4{};
-    double step = 1.0;                           ///< s
-    double max_acceleration = 0.0;               ///< m/s^2; <= 0: none
-    double event_time = 0.0;                     ///< s, the latest event
+    double step = 1.0;              ///< s
+    double max_acceleration = 0.0;  ///< m/s^2; <= 0: none
+    double event_time = 0.0;        ///< s, the latest event
+    /// The time references: each is base + rate (t - since).
+    std::array<double, 3> time_reference_base{}, time_reference_rate{1.0, 1.0, 1.0}, time_reference_since{};
     bool steering_needs_angles = false;          ///< a law's argument is a latitude, longitude or path angle
     bool aerodynamics_need_angles = false;       ///< so is a coefficient term's argument or multiplier
     bool aerodynamics_need_wind_angles = false;  ///< a term uses the sideslip or bank angle
+    Aeroheating heating;                         ///< the heat rate model and TPS panels
+    bool heats = false;                          ///< the heat rate model is not NoHeating
+    bool heating_needs_angles = false;           ///< a heating table reads a latitude, longitude or path angle
+    std::optional<AccelerationSteering> acceleration_steering;  ///< solves the steering by equations
+    std::array<double FlightVariables::*, 4> steering_equation_fields{};
   };
 
   /// \brief A simulator with the planet's zonal gravity field.
@@ -263,10 +273,21 @@ class Simulator {
   State3<double> evaluate(const PhaseData& active, double t, const State3<double>& x, FlightVariables& known,
                           bool full) const {
     const Vector3<Eci> v_air = variables_before_attitude(
-        active, t, x, full || active.steering_needs_angles || active.aerodynamics_need_angles, known);
-    const double roll = active.channel[0].angle(known);
-    const double yaw = active.channel[1].angle(known);
-    const double pitch = active.channel[2].angle(known);
+        active, t, x,
+        full || active.steering_needs_angles || active.aerodynamics_need_angles || active.heating_needs_angles, known);
+    const std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
+                                       active.channel[2].angle(known)};
+    if (active.acceleration_steering) return steer_by_equations(active, t, x, v_air, angles, known);
+    return forces(active, x, v_air, angles, std::nullopt, known, full);
+  }
+
+  /// The rest of the right-hand side once the angles (roll, yaw, pitch) are known: the attitude,
+  /// the forces and the derivative, at the throttle `throttle` or, when none is given, full
+  /// throttle within the acceleration limit.
+  State3<double> forces(const PhaseData& active, const State3<double>& x, const Vector3<Eci>& v_air,
+                        const std::array<double, 3>& angles, std::optional<double> throttle_given,
+                        FlightVariables& known, bool full) const {
+    const auto [roll, yaw, pitch] = angles;
     const Rotation<Body, Eci> C_body_eci = attitude(active.attitude, roll, yaw, pitch, x, v_air);
     const Vector3<Body> v_body = C_body_eci * v_air;
     const double alpha = known.atmosphere_speed > 0.0 ? std::atan2(v_body.z(), v_body.x()) : 0.0;
@@ -304,7 +325,8 @@ class Simulator {
             active.stage.engines[e]);
       }
     }
-    const double throttle = active.stage.engines.empty()
+    const double throttle = throttle_given ? *throttle_given
+                            : active.stage.engines.empty()
                                 ? 0.0
                                 : throttle_for_acceleration_limit(active.max_acceleration, full_thrust, aero, x.mass);
     const Vector3<Body> force = full_thrust * throttle + aero;
@@ -316,11 +338,92 @@ class Simulator {
       known.thrust = throttle * full_thrust.norm();
       known.mass_flow = mass_flow;
       known.sensed_acceleration = force.norm() / x.mass;
+      known.sensed_acceleration_x = force.x() / x.mass;
+      known.sensed_acceleration_y = force.y() / x.mass;
+      known.sensed_acceleration_z = force.z() / x.mass;
       const FlightPathRates<double> rates = flight_path_rates(planet_, x.position, x.velocity, acceleration);
       known.relative_speed_rate = rates.relative_speed_rate;
       known.relative_flight_path_angle_rate = rates.relative_flight_path_angle_rate;
     }
-    return {x.velocity, acceleration, -mass_flow};
+    if (!active.heats) return {x.velocity, acceleration, -mass_flow};
+    return {x.velocity, acceleration, -mass_flow, known.heat_rate, active.heating.indicator_rate(known)};
+  }
+
+  /// Generalized acceleration steering (seed eq. 24): Newton's iteration on the unknowns, from
+  /// the channels' angles `angles` and full throttle, until every equation is within its
+  /// tolerance; the derivative there. The system is held in 4 x 4 fixed-size form (the unused
+  /// part the identity), so nothing is allocated.
+  State3<double> steer_by_equations(const PhaseData& active, double t, const State3<double>& x,
+                                    const Vector3<Eci>& v_air, std::array<double, 3> angles,
+                                    FlightVariables& known) const {
+    const AccelerationSteering& system = *active.acceleration_steering;
+    const std::size_t n = system.unknowns.size();
+    Eigen::Vector4d theta = Eigen::Vector4d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const SteeringUnknown u = system.unknowns[i];
+      theta[static_cast<Eigen::Index>(i)] = u == SteeringUnknown::throttle ? 1.0 : angles[static_cast<std::size_t>(u)];
+    }
+    std::optional<double> throttle;
+    // The derivative at `at`, with the equations' errors in tolerances.
+    const auto fly = [&](const Eigen::Vector4d& at, Eigen::Vector4d& error) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const SteeringUnknown u = system.unknowns[i];
+        const double value = at[static_cast<Eigen::Index>(i)];
+        if (u == SteeringUnknown::throttle) {
+          throttle = value;
+        } else {
+          angles[static_cast<std::size_t>(u)] = value;
+        }
+      }
+      const State3<double> derivative = forces(active, x, v_air, angles, throttle, known, true);
+      error.setZero();
+      for (std::size_t i = 0; i < n; ++i) {
+        const SteeringEquation& e = system.equations[i];
+        error[static_cast<Eigen::Index>(i)] = (known.*active.steering_equation_fields[i] - e.value) / e.tolerance;
+      }
+      return derivative;
+    };
+    Eigen::Vector4d error, perturbed, best_theta = theta;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t iteration = 0; iteration <= system.max_iterations; ++iteration) {
+      const State3<double> derivative = fly(theta, error);
+      const double worst = error.lpNorm<Eigen::Infinity>();
+      if (worst <= 1.0) {
+        if (!throttle || (*throttle >= 0.0 && *throttle <= 1.0)) return derivative;
+        std::ostringstream problem;
+        problem << "generalized acceleration steering needs throttle " << *throttle << ", outside [0, 1]";
+        ErrorLocation where;
+        where.time = t;
+        throw DomainError(problem.str(), "ask for accelerations the engines can give", where);
+      }
+      if (worst < best) {
+        best = worst;
+        best_theta = theta;
+      }
+      if (iteration == system.max_iterations) break;
+      Eigen::Matrix4d jacobian = Eigen::Matrix4d::Identity();
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto c = static_cast<Eigen::Index>(j);
+        Eigen::Vector4d step = theta;
+        step[c] += system.perturbation;
+        fly(step, perturbed);
+        jacobian.col(c).head(static_cast<Eigen::Index>(n)) =
+            (perturbed - error).head(static_cast<Eigen::Index>(n)) / system.perturbation;
+      }
+      theta -= jacobian.fullPivLu().solve(error);
+      if (!theta.allFinite()) break;
+    }
+    std::ostringstream problem;
+    problem << "generalized acceleration steering found no solution of its " << n
+            << " equations: the best residual is " << best << " tolerances, at unknowns (";
+    for (std::size_t i = 0; i < n; ++i)
+      problem << (i ? ", " : "") << best_theta[static_cast<Eigen::Index>(i)];
+    problem << ")";
+    ErrorLocation where;
+    where.time = t;
+    throw DomainError(problem.str(),
+                      "check that the equations depend on the unknowns and ask for values the vehicle can reach",
+                      where);
   }
 
   /// An interrupt being monitored: which one, its next value, its criterion and its distance
@@ -567,6 +670,7 @@ class Simulator {
       throw InputError("Encke's method integrates coasts, and the phase's engines burn",
                        "give the phase no engines, or another integrator");
     }
+    require_no_heating(run.active, "Encke's method");
     if (!(choice.step > 0.0) || !(choice.true_anomaly_step >= 0.0)) {
       throw InputError("Encke's method needs a positive step (s) and a non-negative true-anomaly step (rad)",
                        "give EnckeIntegration a step > 0");
@@ -578,7 +682,7 @@ class Simulator {
     };
     const auto advance = [&](double t, const State3<double>& x, double h) {
       const ConicState<Eci> end = encke.step(acceleration, t, ConicState<Eci>{x.position, x.velocity}, h);
-      return State3<double>{end.position, end.velocity, mass};
+      return State3<double>{end.position, end.velocity, mass, x.heat_load, x.heating_indicator};
     };
     const auto nominal = [&] { return conic_step(run.x, choice.step, choice.true_anomaly_step); };
     return fly_steps(leg, run, result, g, steps, nominal, advance);
@@ -592,16 +696,31 @@ class Simulator {
       throw InputError("Laplace's method needs a positive step (s) and a non-negative true-anomaly step (rad)",
                        "give LaplaceIntegration a step > 0");
     }
+    require_no_heating(run.active, "Laplace's method");
     const double mu = planet_.gravitational_parameter;
     const double mass = run.x.mass;
     const auto rhs = counted_derivative(run, result);
     const auto advance = [&](double t, const State3<double>& x, double h) {
       require_two_body(rhs, t, x);
       const ConicState<Eci> end = kepler_propagate(ConicState<Eci>{x.position, x.velocity}, mu, h);
-      return State3<double>{end.position, end.velocity, mass};
+      return State3<double>{end.position, end.velocity, mass, x.heat_load, x.heating_indicator};
     };
     const auto nominal = [&] { return conic_step(run.x, choice.step, choice.true_anomaly_step); };
     return fly_steps(leg, run, result, g, steps, nominal, advance);
+  }
+
+  /// Time reference `i` (s) at `t`.
+  static double time_reference(const PhaseData& active, std::size_t i, double t) {
+    return active.time_reference_base[i] + active.time_reference_rate[i] * (t - active.time_reference_since[i]);
+  }
+
+  /// Throws `InputError` when the conic integrator `method` is asked to fly a heating phase: it
+  /// integrates only the motion.
+  static void require_no_heating(const PhaseData& active, const char* method) {
+    if (active.heats) {
+      throw InputError(std::string(method) + " integrates only the motion, and the phase computes a heat load",
+                       "give the phase NoHeating, or a Runge-Kutta or Adams integrator");
+    }
   }
 
   /// Throws `DomainError` unless the motion at (t, x) under the right-hand side `rhs` is two-body:
@@ -817,6 +936,9 @@ class Simulator {
     const Vector3<Eci>& v = x.velocity;
     f.time = t;
     f.time_since_event = t - active.event_time;
+    f.time_reference_1 = time_reference(active, 0, t);
+    f.time_reference_2 = time_reference(active, 1, t);
+    f.time_reference_3 = time_reference(active, 2, t);
     f.mass = x.mass;
     f.weight = x.mass * kStandardGravity;
     f.propellant_mass = x.mass - active.stage.structure_mass;
@@ -845,6 +967,14 @@ class Simulator {
       f.geocentric_latitude = f.longitude = f.inertial_flight_path_angle = f.relative_flight_path_angle =
           f.altitude_rate = 0.0;
     }
+    f.heat_load = x.heat_load;
+    f.heating_indicator = x.heating_indicator;
+    if (active.heats) {
+      f.heat_rate = active.heating.heat_rate(f);
+      f.tps_mass = active.heating.tps_mass(x.heat_load);
+    } else {
+      f.heat_rate = f.tps_mass = 0.0;
+    }
     return v_air;
   }
 
@@ -872,6 +1002,17 @@ class Simulator {
       active.max_acceleration = *input.max_acceleration;
     }
     if (input.attitude) active.attitude = *input.attitude;
+    if (input.acceleration_steering) {
+      if (input.acceleration_steering->unknowns.empty() && input.acceleration_steering->equations.empty()) {
+        active.acceleration_steering.reset();
+      } else {
+        active.acceleration_steering = input.acceleration_steering->validate();
+        for (std::size_t i = 0; i < active.acceleration_steering->equations.size(); ++i) {
+          active.steering_equation_fields[i] =
+              find_flight_variable(active.acceleration_steering->equations[i].variable).field;
+        }
+      }
+    }
     if (input.constraint) active.constraint = *input.constraint;
     if (input.integrator) {
       std::visit(
@@ -882,6 +1023,19 @@ class Simulator {
       active.integrator = *input.integrator;
     }
     active.event_time = run.t;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (const auto& change = input.time_references[i]) {
+        const double value = change->value.value_or(time_reference(active, i, run.t));
+        const double rate = change->rate.value_or(active.time_reference_rate[i]);
+        if (!(std::isfinite(value) && std::isfinite(rate))) {
+          throw InputError("time reference " + std::to_string(i + 1) + " is given a value or rate that is not finite",
+                           "give finite values in s and rates in s/s");
+        }
+        active.time_reference_base[i] = value;
+        active.time_reference_rate[i] = rate;
+        active.time_reference_since[i] = run.t;
+      }
+    }
     apply_steering(input, end, active, run.t, run.x, {previous.roll, previous.yaw, previous.pitch});
   }
 
@@ -907,6 +1061,12 @@ class Simulator {
       }
     }
     if (input.engines) active.stage.engines = *input.engines;
+    if (input.heating) {
+      active.heating = input.heating->validate();
+      active.heats = !std::holds_alternative<NoHeating>(active.heating.rate);
+      active.heating_needs_angles =
+          std::any_of(kAngleFields.begin(), kAngleFields.end(), [&](auto field) { return active.heating.uses(field); });
+    }
     const auto* coefficients =
         active.stage.aerodynamics ? std::get_if<CoefficientAerodynamics>(&*active.stage.aerodynamics) : nullptr;
     const auto uses = [&](double FlightVariables::*field) { return coefficients && coefficients->uses(field); };

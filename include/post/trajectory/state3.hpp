@@ -12,25 +12,32 @@
 
 namespace post {
 
-/// \brief Position (m) and velocity (m/s) in ECI and mass (kg), with the vector-space
+/// \brief Position (m) and velocity (m/s) in ECI and mass (kg), with the heat load and heating
+/// indicator integrated alongside (J/m^2; they do not act on the motion), and the vector-space
 /// operations an explicit integrator needs (the same layout serves as its derivative).
 template <Scalar T>
 struct State3 {
   Vector3<Eci, T> position;
   Vector3<Eci, T> velocity;
   T mass{};
+  T heat_load{};          ///< integral of the heat rate
+  T heating_indicator{};  ///< integral of q V_A (times the angle-of-attack factor)
 
   friend State3 operator+(const State3& a, const State3& b) {
-    return {a.position + b.position, a.velocity + b.velocity, a.mass + b.mass};
+    return {a.position + b.position, a.velocity + b.velocity, a.mass + b.mass, a.heat_load + b.heat_load,
+            a.heating_indicator + b.heating_indicator};
   }
   friend State3 operator-(const State3& a, const State3& b) {
-    return {a.position - b.position, a.velocity - b.velocity, a.mass - b.mass};
+    return {a.position - b.position, a.velocity - b.velocity, a.mass - b.mass, a.heat_load - b.heat_load,
+            a.heating_indicator - b.heating_indicator};
   }
   friend State3 operator*(const State3& a, const T& factor) {
-    return {a.position * factor, a.velocity * factor, a.mass * factor};
+    return {a.position * factor, a.velocity * factor, a.mass * factor, a.heat_load * factor,
+            a.heating_indicator * factor};
   }
 
-  /// \brief The seven components (r, v, m), for error norms.
+  /// \brief The seven components (r, v, m) the error norms control: the heating integrals
+  /// follow the motion's accuracy and do not steer the step.
   std::array<T, 7> components() const {
     return {position.x(), position.y(), position.z(), velocity.x(), velocity.y(), velocity.z(), mass};
   }
@@ -38,7 +45,8 @@ struct State3 {
   /// \brief True when every component is finite.
   bool finite() const {
     using std::isfinite;
-    return position.components().allFinite() && velocity.components().allFinite() && isfinite(mass);
+    return position.components().allFinite() && velocity.components().allFinite() && isfinite(mass) &&
+           isfinite(heat_load) && isfinite(heating_indicator);
   }
 };
 
