@@ -1,0 +1,83 @@
+// Multiple runs (seed, "Multiple Runs"): a study reproduces the single runs it is made of, bit
+// for bit; a run that starts from the previous result carries its converged controls; the
+// summary has one row per run; an error names its run.
+
+#include <post/optimize.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "../../examples/entry_targeting_case.hpp"
+
+using namespace entry_targeting;
+
+namespace {
+
+post::RunInput base_input() {
+  post::RunInput input{.phases = phases(), .search = formulation()};
+  input.search_options.p2_tolerance = 1e-2;
+  return input;
+}
+
+const auto kNewton = [](const auto& problem, const post::SearchOptions& options) {
+  return post::newton_raphson(problem, options);
+};
+
+}  // namespace
+
+TEST_CASE("a study reproduces its single runs, and a continued run starts from the previous optimum") {
+  const auto flight = simulator();
+  const auto further_east = [](post::RunInput& in) { in.search.targets[1].value = -60.0 * kDegree; };
+  const auto flown_only = [](post::RunInput& in) { in.search.controls.clear(); };
+  const auto runs = post::multiple_runs(flight, base_input(), kNewton,
+                                        post::Run{"to the site", [](post::RunInput&) {}},
+                                        post::Run{"further east", further_east, post::RunStart::previous_result},
+                                        post::Run{"flown", flown_only});
+  REQUIRE(runs.size() == 3);
+
+  // Run 1 is the single targeting problem.
+  const post::RunInput one = base_input();
+  const Problem first(flight, one.phases, one.search);
+  const auto single = post::newton_raphson(first, one.search_options);
+  REQUIRE(runs[0].search);
+  CHECK(runs[0].search->status == post::SearchStatus::converged);
+  CHECK(runs[0].search->controls == single.controls);
+  CHECK(runs[0].search->trajectory_runs == single.trajectory_runs);
+
+  // Run 2 is the moved target, started from run 1's controls.
+  post::RunInput two = base_input();
+  further_east(two);
+  for (std::size_t j = 0; j < 2; ++j)
+    two.search.controls[j].initial = single.controls[static_cast<Eigen::Index>(j)];
+  const Problem second(flight, two.phases, two.search);
+  const auto moved = post::newton_raphson(second, two.search_options);
+  REQUIRE(runs[1].search);
+  CHECK(runs[1].search->status == post::SearchStatus::converged);
+  CHECK(runs[1].search->controls == moved.controls);
+  CHECK(runs[1].input.search.controls[0].initial == single.controls[0]);
+  CHECK(runs[1].trajectory.final.variables.longitude == doctest::Approx(-60.0 * kDegree).epsilon(1e-4));
+
+  // Run 3 only flies: no search, the trajectory of the phases as the runs left them.
+  CHECK(!runs[2].search);
+  const auto flown = flight.run(phases());
+  CHECK(runs[2].trajectory.final.state.position.components() == flown.final.state.position.components());
+
+  std::ostringstream summary;
+  post::write_run_summary(summary, runs, {"geocentric_latitude", "longitude"});
+  const std::string text = summary.str();
+  CHECK(text.starts_with("run,status,iterations,trajectories,objective,p2,geocentric_latitude,longitude\n"));
+  CHECK(text.find("\nto the site,converged,") != std::string::npos);
+  CHECK(text.find("\nfurther east,converged,") != std::string::npos);
+  CHECK(text.find("\nflown,flown,0,1,,,") != std::string::npos);
+}
+
+TEST_CASE("an error in a run names the run") {
+  const auto flight = simulator();
+  const auto bad = [](post::RunInput& in) { in.search.targets[0].variable = "latitude_of_landing"; };
+  CHECK_THROWS_WITH_AS(post::multiple_runs(flight, base_input(), kNewton, post::Run{"typo", bad}),
+                       doctest::Contains("run typo"), post::InputError);
+}
