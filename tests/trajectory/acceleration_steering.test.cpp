@@ -1,6 +1,7 @@
 // Generalized acceleration steering (seed option 5, eqs. 24-25): the angle of attack and the
 // throttle that hold the body-axis sensed accelerations at 3 g and 1 g satisfy the equations at
 // every step; unreachable or unsolvable systems are reported with where and the best residual.
+// A feedback law on a variable that follows from the attitude reads it at the nominal angle.
 
 #include <post/planet/presets.hpp>
 #include <post/planet/us_standard_1962.hpp>
@@ -100,4 +101,20 @@ TEST_CASE("generalized acceleration steering reports unreachable and unsolvable 
                                                     .equations = {{"normal_g", 1.0, 1e-6}}};
   CHECK_THROWS_WITH_AS(sim.run({powered_flight(unknown_variable)}), doctest::Contains("unknown variable 'normal_g'"),
                        post::InputError);
+}
+
+TEST_CASE("a feedback law on a variable that follows from the attitude reads it at the law's nominal angle") {
+  // alpha = alpha_0 + K_D (A_zB(alpha_0) + g): the explicit predictor the law documents.
+  const double alpha_0 = 5.0 * 0.01745329251994330, gain = 0.002;
+  auto nominal = powered_flight({}, 0.0);
+  nominal.pitch = post::SteeringPolynomial<>{alpha_0, {}};
+  const double a_z = in_flight().run({nominal}).final.variables.sensed_acceleration_z;
+  auto feedback = nominal;
+  feedback.pitch = post::SteeringFeedback<>{.nominal = post::Table<1>({0.0}, {alpha_0}),
+                                            .variable = "sensed_acceleration_z",
+                                            .desired = post::Table<1>({0.0}, {-kG0}),
+                                            .desired_variable = "time",
+                                            .displacement_gain = gain};
+  const auto& steered = in_flight().run({feedback}).final.variables;
+  CHECK(steered.angle_of_attack == doctest::Approx(alpha_0 + gain * (a_z + kG0)).epsilon(1e-13));
 }

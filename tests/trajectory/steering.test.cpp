@@ -99,7 +99,11 @@ TEST_CASE("unusable feedback laws are rejected") {
   law.max_angle = 0.0;
   CHECK_THROWS_WITH_AS(sim.run(flight(law, 1.0)), doctest::Contains("not ordered"), post::InputError);
   law.max_angle = 2.0;
-  law.variable = "sensed_acceleration";
+  law.variable = "sensed_accel";
+  CHECK_THROWS_WITH_AS(sim.run(flight(law, 1.0)), doctest::Contains("unknown variable 'sensed_accel'"),
+                       post::InputError);
+  law.variable = "altitude_rate";
+  law.desired_variable = "throttle";
   CHECK_THROWS_WITH_AS(sim.run(flight(law, 1.0)), doctest::Contains("depends on the attitude"), post::InputError);
 }
 

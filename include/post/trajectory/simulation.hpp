@@ -89,6 +89,15 @@ class Simulator {
       }
       return start_angle + slope * (y - start_argument);
     }
+
+    /// \brief The angle without a feedback law's feedback terms: its nominal profile c1, within
+    /// its limits; any other law's angle.
+    double nominal_angle(const FlightVariables& known) const {
+      if (const auto* f = std::get_if<SteeringFeedback<double>>(&law)) {
+        return std::clamp(f->nominal(known.*feedback[0]), f->min_angle, f->max_angle);
+      }
+      return angle(known);
+    }
   };
 
   /// \brief The phase data in force: what was last given for each item, and what follows from it.
@@ -124,6 +133,8 @@ class Simulator {
     Aeroheating heating;                         ///< the heat rate model and TPS panels
     bool heats = false;                          ///< the heat rate model is not NoHeating
     bool heating_needs_angles = false;           ///< a heating table reads a latitude, longitude or path angle
+    /// A feedback law's F_a or Fdot_a follows from the attitude: it is read at the nominal angles.
+    bool feedback_after_attitude = false;
     std::optional<AccelerationSteering> acceleration_steering;  ///< solves the steering by equations
     std::array<double FlightVariables::*, 4> steering_equation_fields{};
   };
@@ -275,6 +286,13 @@ class Simulator {
     const Vector3<Eci> v_air = variables_before_attitude(
         active, t, x,
         full || active.steering_needs_angles || active.aerodynamics_need_angles || active.heating_needs_angles, known);
+    if (active.feedback_after_attitude) {
+      // The feedback variables that follow from the attitude, at the laws' nominal angles.
+      forces(active, x, v_air,
+             {active.channel[0].nominal_angle(known), active.channel[1].nominal_angle(known),
+              active.channel[2].nominal_angle(known)},
+             std::nullopt, known, true);
+    }
     const std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
                                        active.channel[2].angle(known)};
     if (active.acceleration_steering) return steer_by_equations(active, t, x, v_air, angles, known);
@@ -282,7 +300,7 @@ class Simulator {
   }
 
   /// The rest of the right-hand side once the angles (roll, yaw, pitch) are known: the attitude,
-  /// the forces and the derivative, at the throttle `throttle` or, when none is given, full
+  /// the forces and the derivative, at the throttle `throttle_given` or, when none is given, full
   /// throttle within the acceleration limit.
   State3<double> forces(const PhaseData& active, const State3<double>& x, const Vector3<Eci>& v_air,
                         const std::array<double, 3>& angles, std::optional<double> throttle_given,
@@ -1178,7 +1196,7 @@ class Simulator {
     FlightVariables start;
     variables_before_attitude(active, t, x, true, start);
     const std::optional<SteeringLaw<double>>* given[3] = {&input.roll, &input.yaw, &input.pitch};
-    active.steering_needs_angles = false;
+    active.steering_needs_angles = active.feedback_after_attitude = false;
     for (int c = 0; c < 3; ++c) {
       SteeringChannel& channel = active.channel[c];
       if (*given[c]) channel.law = **given[c];
@@ -1195,9 +1213,14 @@ class Simulator {
         f->validate();
         channel.feedback = {
             steering_argument(f->nominal_variable, "a nominal steering profile in"),
-            steering_argument(f->variable, "feedback steering on"),
+            find_flight_variable(f->variable).field,
             steering_argument(f->desired_variable, "a desired feedback profile in"),
-            f->rate_variable.empty() ? nullptr : steering_argument(f->rate_variable, "feedback steering on")};
+            f->rate_variable.empty() ? nullptr : find_flight_variable(f->rate_variable).field};
+        for (const std::size_t k : {1, 3}) {
+          if (channel.feedback[k] && !find_flight_variable(k == 1 ? f->variable : f->rate_variable).before_attitude) {
+            active.feedback_after_attitude = true;
+          }
+        }
         for (const auto field : channel.feedback) {
           active.steering_needs_angles = active.steering_needs_angles || (field && needs_angles(field));
         }

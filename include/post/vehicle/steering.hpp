@@ -56,8 +56,12 @@ struct SteeringToEvent {
 /// \brief Linear feedback steering (seed eq. 23):
 /// `angle = c1 + K_D (F_a - F_d) + K_R (Fdot_a - Fdot_d)`, limited to [min_angle, max_angle].
 /// The nominal profile c1 (rad) is a table in `nominal_variable`; the controlled variable F_a and
-/// its rate Fdot_a are dictionary variables; the desired F_d and Fdot_d are tables in
-/// `desired_variable` (e.g. an altitude-rate profile against speed).
+/// its rate Fdot_a are any dictionary variables; the desired F_d and Fdot_d are tables in
+/// `desired_variable` (e.g. an altitude-rate profile against speed). An F_a or Fdot_a that
+/// follows from the attitude (the sensed accelerations, the rates) is read with every channel at
+/// its nominal angle, an explicit predictor: exact when the channel does not move the variable,
+/// as the bank does not move the sensed acceleration's magnitude. For implicit relations use
+/// `AccelerationSteering`.
 template <Scalar T>
 struct SteeringFeedback {
   Table<1, T> nominal;  ///< c1, rad
