@@ -1,7 +1,9 @@
 // Aeroheating (seed Table 2 and "Aeroheating"): Chapman's check value, heat loads and the heating
 // indicator against their analytic integrals on a constant-condition segment and on a linear
-// heat rate, the thermal-protection mass, and bad input.
+// heat rate, the heat rate's rate against its analytic form, the thermal-protection mass, and
+// bad input.
 
+#include <post/planet/exponential_atmosphere.hpp>
 #include <post/planet/presets.hpp>
 #include <post/planet/us_standard_1962.hpp>
 #include <post/trajectory.hpp>
@@ -136,4 +138,29 @@ TEST_CASE("a user correlation is called with the dictionary") {
       .rate = post::UserHeating{[](const post::FlightVariables& v) { return 1e-3 * v.relative_speed; }}};
   const auto result = sim.run({coast(user, 10.0)});
   CHECK(result.final.variables.heat_load == doctest::Approx(10.0 * 6.0).epsilon(1e-9));
+}
+
+TEST_CASE("the heat rate's rate along a descent is the derivative of Chapman's equation") {
+  // On an exponential atmosphere, d rho/dt = -rho hdot / H, so Chapman's rate is
+  // q (0.5 (-hdot / H) + 3.15 dV_R/dt / V_R); the dictionary's is a 1 ms central difference.
+  const double scale_height = 7000.0;
+  const post::Simulator<post::ExponentialAtmosphere<>> sim(
+      post::planets::spherical_earth(), post::ExponentialAtmosphere<>(1.225, scale_height, 288.15),
+      post::LaunchSite{.altitude = 80000.0,
+                       .relative_speed = 6000.0,
+                       .relative_flight_path_angle = -0.0872664626,
+                       .relative_heading = 1.5707963267948966});
+  const auto result = sim.run({{.name = "descent",
+                                .stage = post::Stage<>{1000.0, 0.0, {}, std::nullopt},
+                                .step = 1.0,
+                                .heating = post::Aeroheating{.rate = post::ChapmanHeating{.nose_radius = 1.0}},
+                                .end = {"time_since_event", 30.0}}});
+  for (const std::size_t i : {0, 15, 30}) {
+    const auto& v = result.samples[i].variables;
+    CAPTURE(v.time);
+    const double expected =
+        v.heat_rate * (-0.5 * v.altitude_rate / scale_height + 3.15 * v.relative_speed_rate / v.relative_speed);
+    CHECK(v.heat_rate_rate > 0.0);
+    CHECK(v.heat_rate_rate == doctest::Approx(expected).epsilon(1e-6));
+  }
 }

@@ -54,6 +54,7 @@ enum class Dimension {
   temperature,              ///< degR | K
   heat_rate,                ///< BTU/(ft^2 s) | W/m^2
   heat_load,                ///< BTU/ft^2 | J/m^2
+  heat_rate_rate,           ///< BTU/(ft^2 s^2) | W/(m^2 s)
   gravitational_parameter,  ///< ft^3/s^2 | m^3/s^2
 };
 
@@ -62,7 +63,7 @@ struct DimensionInfo {
   std::string_view english_symbol;
   std::string_view metric_symbol;
 };
-inline constexpr std::array<DimensionInfo, 19> kDimensionInfo{{
+inline constexpr std::array<DimensionInfo, 20> kDimensionInfo{{
     {"-", "-"},
     {"deg", "deg"},
     {"deg/s", "deg/s"},
@@ -81,6 +82,7 @@ inline constexpr std::array<DimensionInfo, 19> kDimensionInfo{{
     {"degR", "K"},
     {"BTU/(ft^2 s)", "W/m^2"},
     {"BTU/ft^2", "J/m^2"},
+    {"BTU/(ft^2 s^2)", "W/(m^2 s)"},
     {"ft^3/s^2", "m^3/s^2"},
 }};
 }  // namespace detail
@@ -118,6 +120,7 @@ inline double si_per_unit(Dimension dimension, UnitSystem system, const UnitCons
       return c.kelvins_per_rankine;
     case Dimension::heat_rate:
     case Dimension::heat_load:
+    case Dimension::heat_rate_rate:
       return c.joules_per_btu / (ft * ft);
     case Dimension::angle:
     case Dimension::angular_rate:

@@ -63,6 +63,7 @@ struct VariablesAfterAttitude {
                            (double, sensed_acceleration_z),                    // m/s^2, body z (A_zB)
                            (double, relative_speed_rate),                      // m/s^2, d|V_R|/dt
                            (double, relative_flight_path_angle_rate),          // rad/s, d gamma_R/dt
+                           (double, heat_rate_rate),                           // W/(m^2 s), d(heat rate)/dt
                            (double, pitch),                                    // rad, inertial Euler pitch
                            (double, yaw),                                      // rad, inertial Euler yaw
                            (double, roll));                                    // rad, inertial Euler roll
@@ -85,7 +86,7 @@ struct FlightVariableInfo {
 };
 
 /// \brief The dictionary, in the order of the fields.
-inline constexpr std::array<FlightVariableInfo, 42> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo, 43> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables::time_reference_1},
@@ -126,6 +127,7 @@ inline constexpr std::array<FlightVariableInfo, 42> kFlightVariableInfo{{
     {"relative_speed_rate", "", Dimension::acceleration, &FlightVariables::relative_speed_rate, false},
     {"relative_flight_path_angle_rate", "", Dimension::angular_rate, &FlightVariables::relative_flight_path_angle_rate,
      false},
+    {"heat_rate_rate", "", Dimension::heat_rate_rate, &FlightVariables::heat_rate_rate, false},
     {"pitch", "", Dimension::angle, &FlightVariables::pitch, false},
     {"yaw", "", Dimension::angle, &FlightVariables::yaw, false},
     {"roll", "", Dimension::angle, &FlightVariables::roll, false},

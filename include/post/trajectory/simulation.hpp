@@ -288,7 +288,7 @@ class Simulator {
         full || active.steering_needs_angles || active.aerodynamics_need_angles || active.heating_needs_angles, known);
     if (active.feedback_after_attitude) {
       // The feedback variables that follow from the attitude, at the laws' nominal angles.
-      forces(active, x, v_air,
+      forces(active, t, x, v_air,
              {active.channel[0].nominal_angle(known), active.channel[1].nominal_angle(known),
               active.channel[2].nominal_angle(known)},
              std::nullopt, known, true);
@@ -296,13 +296,13 @@ class Simulator {
     const std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
                                        active.channel[2].angle(known)};
     if (active.acceleration_steering) return steer_by_equations(active, t, x, v_air, angles, known);
-    return forces(active, x, v_air, angles, std::nullopt, known, full);
+    return forces(active, t, x, v_air, angles, std::nullopt, known, full);
   }
 
   /// The rest of the right-hand side once the angles (roll, yaw, pitch) are known: the attitude,
   /// the forces and the derivative, at the throttle `throttle_given` or, when none is given, full
   /// throttle within the acceleration limit.
-  State3<double> forces(const PhaseData& active, const State3<double>& x, const Vector3<Eci>& v_air,
+  State3<double> forces(const PhaseData& active, double t, const State3<double>& x, const Vector3<Eci>& v_air,
                         const std::array<double, 3>& angles, std::optional<double> throttle_given,
                         FlightVariables& known, bool full) const {
     const auto [roll, yaw, pitch] = angles;
@@ -363,8 +363,24 @@ class Simulator {
       known.relative_speed_rate = rates.relative_speed_rate;
       known.relative_flight_path_angle_rate = rates.relative_flight_path_angle_rate;
     }
-    if (!active.heats) return {x.velocity, acceleration, -mass_flow};
-    return {x.velocity, acceleration, -mass_flow, known.heat_rate, active.heating.indicator_rate(known)};
+    if (!active.heats) {
+      known.heat_rate_rate = 0.0;
+      return {x.velocity, acceleration, -mass_flow};
+    }
+    const State3<double> derivative{x.velocity, acceleration, -mass_flow, known.heat_rate,
+                                    active.heating.indicator_rate(known)};
+    if (full) known.heat_rate_rate = heat_rate_rate(active, t, x, derivative);
+    return derivative;
+  }
+
+  /// d(heat rate)/dt along the motion `f` at (t, x): the central difference of the heat rate at
+  /// (t +- d, x +- d f) with d = 1 ms, whose error d^2 q''' / 6 is far below the model's.
+  double heat_rate_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f) const {
+    constexpr double d = 1e-3;
+    FlightVariables ahead, behind;
+    variables_before_attitude(active, t + d, x + f * d, active.heating_needs_angles, ahead);
+    variables_before_attitude(active, t - d, x - f * d, active.heating_needs_angles, behind);
+    return (ahead.heat_rate - behind.heat_rate) / (2.0 * d);
   }
 
   /// Generalized acceleration steering (seed eq. 24): Newton's iteration on the unknowns, from
@@ -393,7 +409,7 @@ class Simulator {
           angles[static_cast<std::size_t>(u)] = value;
         }
       }
-      const State3<double> derivative = forces(active, x, v_air, angles, throttle, known, true);
+      const State3<double> derivative = forces(active, t, x, v_air, angles, throttle, known, true);
       error.setZero();
       for (std::size_t i = 0; i < n; ++i) {
         const SteeringEquation& e = system.equations[i];
@@ -432,8 +448,8 @@ class Simulator {
       if (!theta.allFinite()) break;
     }
     std::ostringstream problem;
-    problem << "generalized acceleration steering found no solution of its " << n
-            << " equations: the best residual is " << best << " tolerances, at unknowns (";
+    problem << "generalized acceleration steering found no solution of its " << n << " equations: the best residual is "
+            << best << " tolerances, at unknowns (";
     for (std::size_t i = 0; i < n; ++i)
       problem << (i ? ", " : "") << best_theta[static_cast<Eigen::Index>(i)];
     problem << ")";
@@ -1211,11 +1227,10 @@ class Simulator {
         channel.argument = steering_argument(table->variable, "steering by");
       } else if (const auto* f = std::get_if<SteeringFeedback<double>>(&channel.law)) {
         f->validate();
-        channel.feedback = {
-            steering_argument(f->nominal_variable, "a nominal steering profile in"),
-            find_flight_variable(f->variable).field,
-            steering_argument(f->desired_variable, "a desired feedback profile in"),
-            f->rate_variable.empty() ? nullptr : find_flight_variable(f->rate_variable).field};
+        channel.feedback = {steering_argument(f->nominal_variable, "a nominal steering profile in"),
+                            find_flight_variable(f->variable).field,
+                            steering_argument(f->desired_variable, "a desired feedback profile in"),
+                            f->rate_variable.empty() ? nullptr : find_flight_variable(f->rate_variable).field};
         for (const std::size_t k : {1, 3}) {
           if (channel.feedback[k] && !find_flight_variable(k == 1 ? f->variable : f->rate_variable).before_attitude) {
             active.feedback_after_attitude = true;

@@ -72,7 +72,7 @@ class VariableTable {
     if (f == &FlightVariables::thrust || f == &FlightVariables::mass_flow || f == &FlightVariables::throttle ||
         f == &FlightVariables::sensed_acceleration || f == &FlightVariables::sensed_acceleration_x ||
         f == &FlightVariables::sensed_acceleration_y || f == &FlightVariables::sensed_acceleration_z ||
-        f == &FlightVariables::relative_speed_rate ||
+        f == &FlightVariables::relative_speed_rate || f == &FlightVariables::heat_rate_rate ||
         f == &FlightVariables::relative_flight_path_angle_rate) {
       throw InputError(where + " depends on '" + name + "', which is computed from the forces",
                        "use a variable known before the forces (Mach, angle of attack, altitude, ...)");
