@@ -16,8 +16,8 @@
 namespace {
 
 constexpr double kFoot = 0.3048;
-constexpr double kBtuPerFt2S = 1055.05585262 / (kFoot * kFoot);  // W/m^2
-constexpr double kSlugPerFt3 = 14.593902937 / (kFoot * kFoot * kFoot);
+constexpr double kBtuPerFt2S = 1055.05585262 / (kFoot * kFoot);                         // W/m^2
+constexpr double kSlugPerFt3 = 0.45359237 * 9.80665 / kFoot / (kFoot * kFoot * kFoot);  // lbf s^2/ft per ft^3
 
 using Simulator = post::Simulator<post::UsStandard1962<>>;
 
@@ -84,8 +84,7 @@ TEST_CASE("a heat rate linear in time integrates exactly, and sizes the thermal-
       .rate = post::TableHeating{post::VariableTable(post::Table<1>({0.0, 100.0}, {1000.0, 2000.0}), {"time"},
                                                      "the heat-rate table")},
       .panels = post::thermal_protection_panels(
-          {2.0, 3.0}, {1.0, 0.5},
-          {post::Table<1>({0.0, 1e6}, {1.0, 11.0}), post::Table<1>({0.0, 1e6}, {4.0, 4.0})})};
+          {2.0, 3.0}, {1.0, 0.5}, {post::Table<1>({0.0, 1e6}, {1.0, 11.0}), post::Table<1>({0.0, 1e6}, {4.0, 4.0})})};
   const auto result = sim.run({coast(heating, 50.0)});
   const auto& end = result.final.variables;
   CHECK(end.heat_load == doctest::Approx(62500.0).epsilon(1e-13));
@@ -144,12 +143,12 @@ TEST_CASE("the heat rate's rate along a descent is the derivative of Chapman's e
   // On an exponential atmosphere, d rho/dt = -rho hdot / H, so Chapman's rate is
   // q (0.5 (-hdot / H) + 3.15 dV_R/dt / V_R); the dictionary's is a 1 ms central difference.
   const double scale_height = 7000.0;
-  const post::Simulator<post::ExponentialAtmosphere<>> sim(
-      post::planets::spherical_earth(), post::ExponentialAtmosphere<>(1.225, scale_height, 288.15),
-      post::LaunchSite{.altitude = 80000.0,
-                       .relative_speed = 6000.0,
-                       .relative_flight_path_angle = -0.0872664626,
-                       .relative_heading = 1.5707963267948966});
+  const post::Simulator<post::ExponentialAtmosphere<>> sim(post::planets::spherical_earth(),
+                                                           post::ExponentialAtmosphere<>(1.225, scale_height, 288.15),
+                                                           post::LaunchSite{.altitude = 80000.0,
+                                                                            .relative_speed = 6000.0,
+                                                                            .relative_flight_path_angle = -0.0872664626,
+                                                                            .relative_heading = 1.5707963267948966});
   const auto result = sim.run({{.name = "descent",
                                 .stage = post::Stage<>{1000.0, 0.0, {}, std::nullopt},
                                 .step = 1.0,

@@ -13,15 +13,11 @@
 
 #include "post/core/error.hpp"
 #include "post/core/table.hpp"
+#include "post/core/units.hpp"
 #include "post/trajectory/flight_variables.hpp"
 #include "post/trajectory/variable_table.hpp"
 
 namespace post {
-
-namespace detail {
-inline constexpr double kFootInMeters = 0.3048;
-inline constexpr double kBtuInJoules = 1055.05585262;  // the International Table BTU
-}  // namespace detail
 
 /// \brief Chapman's equation (seed, "Aeroheating"):
 /// `q = K C / sqrt(R_N) (rho / rho_SL)^a (V_R / V_c)^b`, laminar with POST's defaults
@@ -32,13 +28,13 @@ inline constexpr double kBtuInJoules = 1055.05585262;  // the International Tabl
 struct ChapmanHeating {
   double nose_radius = 0.0;  ///< R_N, m
   /// C, W/m^2 m^0.5: 17 600 BTU/(ft^2 s) ft^0.5
-  double coefficient = 17600.0 * detail::kBtuInJoules / (detail::kFootInMeters * detail::kFootInMeters) *
-                       0.5520869496736904;                               // sqrt(0.3048)
-  double density_exponent = 0.5;                                         ///< a
-  double velocity_exponent = 3.15;                                       ///< b
-  double reference_speed = 26000.0 * detail::kFootInMeters;              ///< V_c, m/s
-  double reference_density = 0.0023769 * 14.593902937 / 0.028316846592;  ///< rho_SL, kg/m^3 (slug/ft^3)
-  std::optional<VariableTable> scale;                                    ///< K; none: 1
+  double coefficient = to_si(17600.0, Dimension::heat_rate, UnitSystem::english) *
+                       std::sqrt(to_si(1.0, Dimension::length, UnitSystem::english));
+  double density_exponent = 0.5;                                                         ///< a
+  double velocity_exponent = 3.15;                                                       ///< b
+  double reference_speed = to_si(26000.0, Dimension::speed, UnitSystem::english);        ///< V_c, m/s
+  double reference_density = to_si(0.0023769, Dimension::density, UnitSystem::english);  ///< rho_SL, kg/m^3
+  std::optional<VariableTable> scale;                                                    ///< K; none: 1
 
   /// \brief The heat rate (W/m^2) for the dictionary `v`.
   double rate(const FlightVariables& v) const {
