@@ -1,5 +1,6 @@
 # One program per capability; each writes its results (CSV/JSON) and a plot.
-foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance)
+foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
+    ssto_entry)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post::post post_project_options)
 endforeach()
@@ -33,6 +34,12 @@ if(POST_BUILD_TESTS)
     COMMAND cruise_point_performance --output-dir ${CMAKE_CURRENT_BINARY_DIR}/cruise_point_performance_output)
   set_tests_properties(example_cruise_point_performance_files PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*search.json.*wrote .*envelope.csv")
+  add_test(NAME example_ssto_entry_json COMMAND ssto_entry --json)
+  set_tests_properties(example_ssto_entry_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "^\\{\"status\": \"converged\", \"runs\": \\[\\{\"name\": \"pull_out\", \"status\": \"converged\".*\"crossrange_nmi\": -1(09[5-9]|10[0-4])")
+  add_test(NAME example_ssto_entry_files COMMAND ssto_entry --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ssto_entry_output)
+  set_tests_properties(example_ssto_entry_files PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*run_2_departure/search.json.*wrote .*profile.csv")
   add_test(NAME example_ascent_optimization_bad_threads COMMAND ascent_optimization --threads two)
   set_tests_properties(example_ascent_optimization_bad_threads PROPERTIES WILL_FAIL TRUE)
 endif()

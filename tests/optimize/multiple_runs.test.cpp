@@ -33,8 +33,7 @@ TEST_CASE("a study reproduces its single runs, and a continued run starts from t
   const auto flight = simulator();
   const auto further_east = [](post::RunInput& in) { in.search.targets[1].value = -60.0 * kDegree; };
   const auto flown_only = [](post::RunInput& in) { in.search.controls.clear(); };
-  const auto runs = post::multiple_runs(flight, base_input(), kNewton,
-                                        post::Run{"to the site", [](post::RunInput&) {}},
+  const auto runs = post::multiple_runs(flight, base_input(), kNewton, post::Run{"to the site", [](post::RunInput&) {}},
                                         post::Run{"further east", further_east, post::RunStart::previous_result},
                                         post::Run{"flown", flown_only});
   REQUIRE(runs.size() == 3);
@@ -80,4 +79,38 @@ TEST_CASE("an error in a run names the run") {
   const auto bad = [](post::RunInput& in) { in.search.targets[0].variable = "latitude_of_landing"; };
   CHECK_THROWS_WITH_AS(post::multiple_runs(flight, base_input(), kNewton, post::Run{"typo", bad}),
                        doctest::Contains("run typo"), post::InputError);
+}
+
+TEST_CASE("a continued run keeps the phases it adds and flies them with the previous run's controls") {
+  const auto flight = simulator();
+  // Run 1 finds the bank angle that ends the glide at the latitude a 5 deg bank reaches.
+  auto banked = phases();
+  banked[0].roll = post::SteeringPolynomial<>{5.0 * kDegree, {}};
+  const double latitude = flight.run(banked).final.variables.geocentric_latitude;
+  post::RunInput base{.phases = phases()};
+  base.search.controls = {{.name = "bank_deg",
+                           .handle = post::control::SteeringCoefficient{"glide", post::SteeringChannel::roll, 0},
+                           .initial = 1.0,
+                           .perturbation = 1e-4,
+                           .unit = kDegree}};
+  base.search.targets = {{.variable = "geocentric_latitude", .value = latitude, .tolerance = 1e-6 * kDegree}};
+  // Run 2 adds a phase below 100 000 ft and only flies.
+  const auto lower = [](post::RunInput& in) {
+    in.phases.push_back({.name = "lower", .end = {"altitude", 25000.0}});
+    in.search = {};
+  };
+  const auto runs = post::multiple_runs(flight, base, kNewton, post::Run{"bank", [](post::RunInput&) {}},
+                                        post::Run{"lower", lower, post::RunStart::previous_result});
+  REQUIRE(runs[0].search);
+  REQUIRE(runs[0].search->status == post::SearchStatus::converged);
+  const double bank = runs[0].search->controls[0];
+  CHECK(bank == doctest::Approx(5.0).epsilon(1e-6));
+
+  REQUIRE(runs[1].input.phases.size() == 2);
+  CHECK(runs[1].trajectory.phase_names == std::vector<std::string>{"glide", "lower"});
+  CHECK(std::get<post::SteeringPolynomial<>>(*runs[1].input.phases[0].roll).c0 == bank * kDegree);
+  auto expected = banked;
+  expected[0].roll = post::SteeringPolynomial<>{bank * kDegree, {}};
+  expected.push_back({.name = "lower", .end = {"altitude", 25000.0}});
+  CHECK(runs[1].trajectory.final.state.position.components() == flight.run(expected).final.state.position.components());
 }

@@ -60,3 +60,30 @@ TEST_CASE("bank feedback on the sensed acceleration holds a lifting entry near i
   CHECK(held_peak < 1.5);
   CHECK(lowest > 1.43);
 }
+
+TEST_CASE("sensed_acceleration_rate is the load's derivative along the motion, from where it is used") {
+  // The glide at constant angles, in two phases: the second ends at the load's first peak.
+  auto glide = phases();
+  glide[0].end = {"altitude", 80000.0};
+  glide[0].step = 0.5;
+  glide.push_back({.name = "to the peak", .end = {"sensed_acceleration_rate", 0.0}});
+  const auto result = simulator().run(glide);
+  REQUIRE(result.phase_names.size() == 2);
+  const std::size_t first = result.phase_sample[1];
+  CHECK(std::isnan(result.samples[first - 1].variables.sensed_acceleration_rate));
+  // Against the central difference of the flown samples, 0.5 s apart (error ~ dt^2 a''' / 6).
+  double worst = 0.0;
+  for (std::size_t i = first + 1; i + 2 < result.samples.size(); ++i) {
+    const auto& before = result.samples[i - 1].variables;
+    const auto& after = result.samples[i + 1].variables;
+    const double flown = (after.sensed_acceleration - before.sensed_acceleration) / (after.time - before.time);
+    worst = std::max(worst, std::abs(result.samples[i].variables.sensed_acceleration_rate - flown));
+  }
+  CHECK(worst < 1e-4);  // m/s^3, where the rate reaches 0.1 m/s^3
+  // The end is the peak: no sample of the phase carries more load.
+  double peak = 0.0;
+  for (std::size_t i = first; i < result.samples.size(); ++i)
+    peak = std::max(peak, result.samples[i].variables.sensed_acceleration);
+  CHECK(result.final.variables.sensed_acceleration >= peak * (1.0 - 1e-9));
+  CHECK(std::abs(result.final.variables.sensed_acceleration_rate) < 1e-8);
+}

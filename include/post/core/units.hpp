@@ -45,6 +45,7 @@ enum class Dimension {
   volume,                   ///< ft^3 | m^3
   speed,                    ///< ft/s | m/s
   acceleration,             ///< ft/s^2 | m/s^2
+  jerk,                     ///< ft/s^3 | m/s^3
   mass,                     ///< slug | kg
   weight,                   ///< lb (force) | N
   weight_flow_rate,         ///< lb/s | N/s
@@ -63,7 +64,7 @@ struct DimensionInfo {
   std::string_view english_symbol;
   std::string_view metric_symbol;
 };
-inline constexpr std::array<DimensionInfo, 20> kDimensionInfo{{
+inline constexpr std::array<DimensionInfo, 21> kDimensionInfo{{
     {"-", "-"},
     {"deg", "deg"},
     {"deg/s", "deg/s"},
@@ -73,6 +74,7 @@ inline constexpr std::array<DimensionInfo, 20> kDimensionInfo{{
     {"ft^3", "m^3"},
     {"ft/s", "m/s"},
     {"ft/s^2", "m/s^2"},
+    {"ft/s^3", "m/s^3"},
     {"slug", "kg"},
     {"lb", "N"},
     {"lb/s", "N/s"},
@@ -100,6 +102,7 @@ inline double si_per_unit(Dimension dimension, UnitSystem system, const UnitCons
     case Dimension::length:
     case Dimension::speed:
     case Dimension::acceleration:
+    case Dimension::jerk:
       return ft;
     case Dimension::area:
       return ft * ft;

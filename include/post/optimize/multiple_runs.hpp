@@ -61,13 +61,14 @@ struct RunRecord {
 
 namespace detail {
 
-/// The run's input after the previous run: its converged controls written into the phases and
-/// into the initial values of the controls of the same name.
+/// The run's input after the previous run: its converged controls written into this run's
+/// phases (as changed, so phases it added stay) and into the initial values of the controls of
+/// the same name.
 template <class Simulator>
 RunInput continued(const Simulator& simulator, const RunRecord& previous, RunInput next) {
   if (!previous.search) return next;
-  const TrajectoryProblem<Simulator> problem(simulator, previous.input.phases, previous.input.search,
-                                             previous.input.simulation_options);
+  const SearchFormulation controls_only{previous.input.search.controls, {}, std::nullopt};
+  const TrajectoryProblem<Simulator> problem(simulator, next.phases, controls_only, next.simulation_options);
   next.phases = problem.apply(previous.search->controls);
   for (Control& c : next.search.controls) {
     for (std::size_t j = 0; j < previous.input.search.controls.size(); ++j) {
@@ -95,9 +96,9 @@ std::vector<RunRecord> multiple_runs(const Simulator& simulator, RunInput base, 
   const auto one = [&](const auto& run) {
     try {
       run.change(input);
-      RunInput start =
-          run.start == RunStart::previous_result && !records.empty() ? detail::continued(simulator, records.back(), input)
-                                                                     : input;
+      RunInput start = run.start == RunStart::previous_result && !records.empty()
+                           ? detail::continued(simulator, records.back(), input)
+                           : input;
       RunRecord record{run.name, start, std::nullopt, {}};
       if (start.search.controls.empty()) {
         record.trajectory = simulator.run(start.phases, start.simulation_options);

@@ -39,6 +39,13 @@ struct SteeringCoefficient {
   std::size_t power = 1;
 };
 
+/// The target angle (rad) of a phase's piecewise-linear steering on `channel` (`SteeringToEvent`,
+/// POST's DBANK, DALPHA, ...).
+struct SteeringTarget {
+  std::string phase;
+  SteeringChannel channel = SteeringChannel::roll;
+};
+
 /// The value of the criterion that ends a phase (POST lets an event's time or latitude vary).
 struct EndValue {
   std::string phase;
@@ -85,9 +92,10 @@ struct AerodynamicMultiplier {
 
 }  // namespace control
 
-using ControlHandle = std::variant<control::SteeringCoefficient, control::EndValue, control::LaunchMass,
-                                   control::StageStructure, control::StagePropellant, control::JettisonMass,
-                                   control::Start, control::SteeringTableValue, control::AerodynamicMultiplier>;
+using ControlHandle =
+    std::variant<control::SteeringCoefficient, control::SteeringTarget, control::EndValue, control::LaunchMass,
+                 control::StageStructure, control::StagePropellant, control::JettisonMass, control::Start,
+                 control::SteeringTableValue, control::AerodynamicMultiplier>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
 /// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
@@ -318,7 +326,7 @@ class TrajectoryProblem {
     auto& steering = channel(phase, which);
     Law* found = steering ? std::get_if<Law>(&*steering) : nullptr;
     if (!found) {
-      throw InputError("the control " + name + " sets a " + kind + " coefficient, but phase '" + phase.name +
+      throw InputError("the control " + name + " sets a value of a " + kind + ", but phase '" + phase.name +
                            "' gives no such steering on that channel",
                        std::string("give the phase a ") + kind + " on the channel");
     }
@@ -337,6 +345,9 @@ class TrajectoryProblem {
           "the control " + name + " sets power " + std::to_string(h.power) + " of a cubic steering polynomial",
           "give a power from 0 to 3");
     }
+  }
+  void set(const control::SteeringTarget& h, const std::string& name, double value, PhaseInput<double>& phase) const {
+    law<SteeringToEvent<double>>(phase, h.channel, name, "piecewise-linear steering").target = value;
   }
   void set(const control::SteeringTableValue& h, const std::string& name, double value,
            PhaseInput<double>& phase) const {

@@ -31,6 +31,8 @@ struct VariablesBeforeAttitude {
                            (double, altitude),                       // m above the oblate surface, radial
                            (double, geocentric_latitude),            // rad
                            (double, longitude),                      // rad, planet-fixed, east
+                           (double, downrange),                      // m, range_reference.hpp
+                           (double, crossrange),                     // m, positive right of the initial heading
                            (double, inertial_speed),                 // m/s
                            (double, relative_speed),                 // m/s, Earth-relative
                            (double, atmosphere_speed),               // m/s, relative to the air (winds)
@@ -61,12 +63,13 @@ struct VariablesAfterAttitude {
                            (double, sensed_acceleration_x),                    // m/s^2, along the body x axis (A_xB)
                            (double, sensed_acceleration_y),                    // m/s^2, body y (A_yB)
                            (double, sensed_acceleration_z),                    // m/s^2, body z (A_zB)
-                           (double, relative_speed_rate),                      // m/s^2, d|V_R|/dt
-                           (double, relative_flight_path_angle_rate),          // rad/s, d gamma_R/dt
-                           (double, heat_rate_rate),                           // W/(m^2 s), d(heat rate)/dt
-                           (double, pitch),                                    // rad, inertial Euler pitch
-                           (double, yaw),                                      // rad, inertial Euler yaw
-                           (double, roll));                                    // rad, inertial Euler roll
+                           (double, sensed_acceleration_rate),         // m/s^3, at the angles held; NaN where unused
+                           (double, relative_speed_rate),              // m/s^2, d|V_R|/dt
+                           (double, relative_flight_path_angle_rate),  // rad/s, d gamma_R/dt
+                           (double, heat_rate_rate),                   // W/(m^2 s), d(heat rate)/dt
+                           (double, pitch),                            // rad, inertial Euler pitch
+                           (double, yaw),                              // rad, inertial Euler yaw
+                           (double, roll));                            // rad, inertial Euler roll
 };
 
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
@@ -86,7 +89,7 @@ struct FlightVariableInfo {
 };
 
 /// \brief The dictionary, in the order of the fields.
-inline constexpr std::array<FlightVariableInfo, 43> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo, 46> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables::time_reference_1},
@@ -99,6 +102,8 @@ inline constexpr std::array<FlightVariableInfo, 43> kFlightVariableInfo{{
     {"altitude", "ALTITO", Dimension::length, &FlightVariables::altitude},
     {"geocentric_latitude", "GCLAT", Dimension::angle, &FlightVariables::geocentric_latitude},
     {"longitude", "LONG", Dimension::angle, &FlightVariables::longitude},
+    {"downrange", "", Dimension::length, &FlightVariables::downrange},
+    {"crossrange", "GCRRNG", Dimension::length, &FlightVariables::crossrange},
     {"inertial_speed", "VELI", Dimension::speed, &FlightVariables::inertial_speed},
     {"relative_speed", "VELR", Dimension::speed, &FlightVariables::relative_speed},
     {"atmosphere_speed", "", Dimension::speed, &FlightVariables::atmosphere_speed},
@@ -124,6 +129,7 @@ inline constexpr std::array<FlightVariableInfo, 43> kFlightVariableInfo{{
     {"sensed_acceleration_x", "", Dimension::acceleration, &FlightVariables::sensed_acceleration_x, false},
     {"sensed_acceleration_y", "", Dimension::acceleration, &FlightVariables::sensed_acceleration_y, false},
     {"sensed_acceleration_z", "", Dimension::acceleration, &FlightVariables::sensed_acceleration_z, false},
+    {"sensed_acceleration_rate", "", Dimension::jerk, &FlightVariables::sensed_acceleration_rate, false},
     {"relative_speed_rate", "", Dimension::acceleration, &FlightVariables::relative_speed_rate, false},
     {"relative_flight_path_angle_rate", "", Dimension::angular_rate, &FlightVariables::relative_flight_path_angle_rate,
      false},

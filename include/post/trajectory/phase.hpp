@@ -151,6 +151,9 @@ struct PhaseInput {
   /// Generalized acceleration steering: the channels' laws give Newton's starting guess; an
   /// empty system returns to the laws.
   std::optional<AccelerationSteering> acceleration_steering;
+  /// User guidance (`Simulator::with_guidance`): a nonzero mode turns it on and is passed to it
+  /// (POST's guidance option number); 0 turns it off. Its commands replace the channels' laws.
+  std::optional<int> guidance;
   std::optional<T> jettison_mass;  ///< structure dropped at the start event, kg
   /// Or the jettison of seed eq. 10, `W_jett = W_p^1 (1/lambda - 1)`, with the stage mass
   /// fraction lambda from this table of the stage's initial propellant mass W_p^1 (kg).

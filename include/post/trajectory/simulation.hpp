@@ -39,7 +39,9 @@
 #include "post/trajectory/find_event.hpp"
 #include "post/trajectory/flight_path_rates.hpp"
 #include "post/trajectory/flight_variables.hpp"
+#include "post/trajectory/guidance.hpp"
 #include "post/trajectory/phase.hpp"
+#include "post/trajectory/range_reference.hpp"
 #include "post/trajectory/simulation_options.hpp"
 #include "post/trajectory/simulation_result.hpp"
 #include "post/trajectory/state3.hpp"
@@ -58,10 +60,13 @@ namespace post {
 /// velocity relative to the air, an optional limit on the sensed acceleration that throttles the
 /// engines, and the ground constraints of seed Table 9.
 ///
+/// User guidance (`GuidanceLaw`, none by default) steers the phases whose `guidance` mode is
+/// nonzero; `with_guidance` composes a simulator with one.
+///
 /// Events: each phase ends at its primary event; secondary and roving events (`InterruptEvent`)
 /// interrupt it, apply their changes and let it go on. Events at one instant occur primary first,
 /// then the interrupts that are met, in the order they were armed.
-template <Atmosphere A, class G = ZonalGravity<double>, WindModel W = NoWind<double>>
+template <Atmosphere A, class G = ZonalGravity<double>, WindModel W = NoWind<double>, GuidanceLaw Guide = NoGuidance>
 requires GravityModel<G, double>
 class Simulator {
  public:
@@ -137,21 +142,27 @@ class Simulator {
     bool feedback_after_attitude = false;
     std::optional<AccelerationSteering> acceleration_steering;  ///< solves the steering by equations
     std::array<double FlightVariables::*, 4> steering_equation_fields{};
+    int guidance_mode = 0;  ///< nonzero: the user guidance steers, in this mode
+    /// `sensed_acceleration_rate` is computed: from the first event whose steering, end criterion
+    /// or interrupts use it on (NaN before).
+    bool computes_load_rate = false;
   };
 
   /// \brief A simulator with the planet's zonal gravity field.
   Simulator(Planet<double> planet, A atmosphere, LaunchSite site) requires std::same_as<G, ZonalGravity<double>>
       : Simulator(planet, std::move(atmosphere), site, planet.gravity()) {}
 
-  Simulator(Planet<double> planet, A atmosphere, LaunchSite site, G gravity, W wind = {})
+  Simulator(Planet<double> planet, A atmosphere, LaunchSite site, G gravity, W wind = {}, Guide guidance = {})
       : planet_(validated(std::move(planet))),
         gravity_(std::move(gravity)),
         wind_(std::move(wind)),
+        guidance_(std::move(guidance)),
         ellipsoid_(planet_.ellipsoid()),
         atmosphere_(std::move(atmosphere)),
         site_(site.validate()),
         C_launch_eci_(launch_from_eci(ellipsoid_.geodetic_latitude_on_surface(site.geocentric_latitude), site.longitude,
-                                      site.azimuth)) {}
+                                      site.azimuth)),
+        range_(RangeReference<double>::through(site.geocentric_latitude, site.longitude, site.relative_heading)) {}
 
   /// \brief The state at t = 0 with mass `mass` (kg): at the site, moving with the rotating
   /// planet plus the site's relative velocity, `V (cos(gamma) cos(psi), cos(gamma) sin(psi),
@@ -170,7 +181,16 @@ class Simulator {
   const LaunchSite& site() const { return site_; }
 
   /// \brief The same simulator starting from `site` (the optimizer's controls on the initial state).
-  Simulator with_site(const LaunchSite& site) const { return Simulator(planet_, atmosphere_, site, gravity_, wind_); }
+  Simulator with_site(const LaunchSite& site) const {
+    return Simulator(planet_, atmosphere_, site, gravity_, wind_, guidance_);
+  }
+
+  /// \brief The same simulator with user guidance `guidance`, which steers the phases whose
+  /// `PhaseInput::guidance` mode is nonzero.
+  template <GuidanceLaw Other>
+  Simulator<A, G, W, Other> with_guidance(Other guidance) const {
+    return {planet_, atmosphere_, site_, gravity_, wind_, std::move(guidance)};
+  }
 
   /// \brief The phase data in force at the start of a run whose first phase is `input`, and the
   /// state on the pad in `x`: what `derivative` needs to drive another integrator.
@@ -293,10 +313,39 @@ class Simulator {
               active.channel[2].nominal_angle(known)},
              std::nullopt, known, true);
     }
-    const std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
-                                       active.channel[2].angle(known)};
+    std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
+                                 active.channel[2].angle(known)};
+    std::optional<double> throttle;
+    if constexpr (!std::same_as<Guide, NoGuidance>) {
+      if (active.guidance_mode != 0) throttle = guide(active, t, x, known, angles);
+    }
     if (active.acceleration_steering) return steer_by_equations(active, t, x, v_air, angles, known);
-    return forces(active, t, x, v_air, angles, std::nullopt, known, full);
+    return forces(active, t, x, v_air, angles, throttle, known, full);
+  }
+
+  /// The user guidance's commands at (t, x): its angles replace those of `angles` it gives; its
+  /// throttle is returned. Non-finite angles and a throttle outside [0, 1] are `DomainError`s.
+  std::optional<double> guide(const PhaseData& active, double t, const State3<double>& x, const FlightVariables& known,
+                              std::array<double, 3>& angles) const {
+    const GuidanceCommand command = guidance_(GuidanceInput{active.guidance_mode, t, x, known});
+    const std::optional<double>* given[3] = {&command.roll, &command.yaw, &command.pitch};
+    ErrorLocation where;
+    where.time = t;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!*given[i]) continue;
+      if (!std::isfinite(**given[i])) {
+        throw DomainError("the guidance (mode " + std::to_string(active.guidance_mode) +
+                              ") commands a non-finite angle on channel " + std::to_string(i) + " (roll, yaw, pitch)",
+                          "check the guidance law for this state", where);
+      }
+      angles[i] = **given[i];
+    }
+    if (command.throttle && !(*command.throttle >= 0.0 && *command.throttle <= 1.0)) {
+      throw DomainError("the guidance (mode " + std::to_string(active.guidance_mode) + ") commands a throttle of " +
+                            std::to_string(*command.throttle) + ", outside [0, 1]",
+                        "command a throttle in [0, 1]", where);
+    }
+    return command.throttle;
   }
 
   /// The rest of the right-hand side once the angles (roll, yaw, pitch) are known: the attitude,
@@ -352,10 +401,10 @@ class Simulator {
     Vector3<Eci> acceleration = C_body_eci.inverse_times(force) / x.mass + gravity_.acceleration(x.position);
     constrain(active.constraint, x, acceleration);
     known.throttle = throttle;
+    known.sensed_acceleration = force.norm() / x.mass;
     if (full) {
       known.thrust = throttle * full_thrust.norm();
       known.mass_flow = mass_flow;
-      known.sensed_acceleration = force.norm() / x.mass;
       known.sensed_acceleration_x = force.x() / x.mass;
       known.sensed_acceleration_y = force.y() / x.mass;
       known.sensed_acceleration_z = force.z() / x.mass;
@@ -363,14 +412,32 @@ class Simulator {
       known.relative_speed_rate = rates.relative_speed_rate;
       known.relative_flight_path_angle_rate = rates.relative_flight_path_angle_rate;
     }
-    if (!active.heats) {
-      known.heat_rate_rate = 0.0;
-      return {x.velocity, acceleration, -mass_flow};
+    const State3<double> derivative = active.heats
+                                          ? State3<double>{x.velocity, acceleration, -mass_flow, known.heat_rate,
+                                                           active.heating.indicator_rate(known)}
+                                          : State3<double>{x.velocity, acceleration, -mass_flow};
+    if (full) {
+      known.heat_rate_rate = active.heats ? heat_rate_rate(active, t, x, derivative) : 0.0;
+      known.sensed_acceleration_rate = active.computes_load_rate
+                                           ? sensed_acceleration_rate(active, t, x, derivative, angles, throttle)
+                                           : std::numeric_limits<double>::quiet_NaN();
     }
-    const State3<double> derivative{x.velocity, acceleration, -mass_flow, known.heat_rate,
-                                    active.heating.indicator_rate(known)};
-    if (full) known.heat_rate_rate = heat_rate_rate(active, t, x, derivative);
     return derivative;
+  }
+
+  /// d|A_s|/dt along the motion `f` at (t, x) with the attitude angles `angles` and the throttle
+  /// held: the central difference of the sensed acceleration at (t +- d, x +- d f) with d = 1 ms.
+  double sensed_acceleration_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f,
+                                  const std::array<double, 3>& angles, double throttle) const {
+    constexpr double d = 1e-3;
+    const auto sensed = [&](double s) {
+      FlightVariables at;
+      const State3<double> y = x + f * s;
+      const Vector3<Eci> v_air = variables_before_attitude(active, t + s, y, true, at);
+      forces(active, t + s, y, v_air, angles, throttle, at, false);
+      return at.sensed_acceleration;
+    };
+    return (sensed(d) - sensed(-d)) / (2.0 * d);
   }
 
   /// d(heat rate)/dt along the motion `f` at (t, x): the central difference of the heat rate at
@@ -531,6 +598,7 @@ class Simulator {
     std::erase_if(run.armed, [&](const ArmedEvent& a) { return kind(phases, a) == EventKind::secondary; });
     for (std::size_t i = 0; i < input.interrupts.size(); ++i) {
       run.armed.push_back({k, i, 0, &validated_interrupt(input.interrupts[i], run.t)});
+      run.active.computes_load_rate = run.active.computes_load_rate || is_load_rate(input.interrupts[i].variable);
     }
   }
 
@@ -923,6 +991,10 @@ class Simulator {
     return phases[a.phase].interrupts[a.index].values[a.next];
   }
 
+  static bool is_load_rate(const std::string& variable) {
+    return find_flight_variable(variable).field == &FlightVariables::sensed_acceleration_rate;
+  }
+
   static bool is_time(double FlightVariables::*field) {
     return field == &FlightVariables::time || field == &FlightVariables::time_since_event;
   }
@@ -993,13 +1065,15 @@ class Simulator {
       const Vector3<Ecr> r_ecr = ecr_from_eci(planet_, t) * r;
       f.geocentric_latitude = Ellipsoid<double>::geocentric_latitude(r);
       f.longitude = std::atan2(r_ecr.y(), r_ecr.x());
+      f.downrange = range_.downrange(r_ecr, planet_.equatorial_radius);
+      f.crossrange = range_.crossrange(r_ecr, planet_.equatorial_radius);
       // atan2 of the radial and horizontal components: no asin of a ratio rounded past 1.
       f.inertial_flight_path_angle = std::atan2(dot(r, v), cross(r, v).norm());
       f.relative_flight_path_angle = std::atan2(dot(r, v_relative), cross(r, v_relative).norm());
       f.altitude_rate = dot(r, v) / r.norm();
     } else {
-      f.geocentric_latitude = f.longitude = f.inertial_flight_path_angle = f.relative_flight_path_angle =
-          f.altitude_rate = 0.0;
+      f.geocentric_latitude = f.longitude = f.downrange = f.crossrange = f.inertial_flight_path_angle =
+          f.relative_flight_path_angle = f.altitude_rate = 0.0;
     }
     f.heat_load = x.heat_load;
     f.heating_indicator = x.heating_indicator;
@@ -1024,6 +1098,7 @@ class Simulator {
     if (!std::isfinite(end.value)) {
       throw InputError("the end value of " + end.variable + " is not finite", "give a finite end value");
     }
+    active.computes_load_rate = active.computes_load_rate || is_load_rate(end.variable);
     apply_vehicle(input, active, run.x, first, previous.propellant_consumed);
     if (input.step) {
       if (!(0.0 < *input.step)) throw InputError("the integration step is not positive", "give a step in s > 0");
@@ -1046,6 +1121,18 @@ class Simulator {
               find_flight_variable(active.acceleration_steering->equations[i].variable).field;
         }
       }
+    }
+    if (input.guidance) {
+      if (*input.guidance != 0 && std::same_as<Guide, NoGuidance>) {
+        throw InputError("the phase turns guidance on (mode " + std::to_string(*input.guidance) +
+                             "), but the simulator has no guidance",
+                         "compose the simulator with one: simulator.with_guidance(your_guidance)");
+      }
+      active.guidance_mode = *input.guidance;
+    }
+    if (active.guidance_mode != 0 && active.acceleration_steering) {
+      throw InputError("both the user guidance and generalized acceleration steering would steer the phase",
+                       "turn one of them off (guidance = 0, or an empty AccelerationSteering)");
     }
     if (input.constraint) active.constraint = *input.constraint;
     if (input.integrator) {
@@ -1238,6 +1325,7 @@ class Simulator {
         }
         for (const auto field : channel.feedback) {
           active.steering_needs_angles = active.steering_needs_angles || (field && needs_angles(field));
+          active.computes_load_rate = active.computes_load_rate || field == &FlightVariables::sensed_acceleration_rate;
         }
         channel.argument = channel.feedback[0];
       } else {
@@ -1313,9 +1401,13 @@ class Simulator {
   }
 
   /// The variables computed only when a model needs them (`variables_before_attitude`).
-  static constexpr std::array<double FlightVariables::*, 5> kAngleFields{
-      &FlightVariables::geocentric_latitude, &FlightVariables::longitude, &FlightVariables::inertial_flight_path_angle,
-      &FlightVariables::relative_flight_path_angle, &FlightVariables::altitude_rate};
+  static constexpr std::array<double FlightVariables::*, 7> kAngleFields{&FlightVariables::geocentric_latitude,
+                                                                         &FlightVariables::longitude,
+                                                                         &FlightVariables::downrange,
+                                                                         &FlightVariables::crossrange,
+                                                                         &FlightVariables::inertial_flight_path_angle,
+                                                                         &FlightVariables::relative_flight_path_angle,
+                                                                         &FlightVariables::altitude_rate};
 
   static bool needs_angles(double FlightVariables::*field) {
     return std::find(kAngleFields.begin(), kAngleFields.end(), field) != kAngleFields.end();
@@ -1342,10 +1434,12 @@ class Simulator {
   Planet<double> planet_;
   G gravity_;
   W wind_;
+  Guide guidance_;
   Ellipsoid<double> ellipsoid_;
   A atmosphere_;
   LaunchSite site_;
   Rotation<Launch, Eci> C_launch_eci_;
+  RangeReference<double> range_;
 };
 
 }  // namespace post
