@@ -243,7 +243,8 @@ inline post::TimeReference<double> reset() {
   return {0.0, {}};
 }
 
-/// The deck's bank-angle guess at the pull-out, DBANK of its event 20 (deg).
+/// The deck's pull-out bank angle, DBANK of its event 20 (deg): the value POST's run 1 converged
+/// to, and our run 1's guess.
 constexpr double kPullOutBankDeg = -71.1220821;
 
 /// Run 1's phases, to the heat rate's peak: entry banked -90 deg (BNKANG) to 325 000 ft; a
@@ -355,6 +356,8 @@ inline post::SearchFormulation pull_out_search() {
 
 /// Run 2: maximize the time on the g-boundary (TIMRF1 at the departure, the deck's OPTVAR) over
 /// phi_1, phi_2, phi_3 and T_D, subject to the crossrange at 50 000 ft, within 5 nmi (DEPTL).
+/// Our choice: phi_1..3 <= 0 (the feedback laws' upper limit GNMX3T), as inequality targets on
+/// the bank angle where each leg ends; without them the search reverses the bank.
 inline post::SearchFormulation departure_search() {
   post::SearchFormulation search;
   const char* legs[3] = {"departure_1", "departure_2", "departure_3"};

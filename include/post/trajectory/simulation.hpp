@@ -313,20 +313,20 @@ class Simulator {
               active.channel[2].nominal_angle(known)},
              std::nullopt, known, true);
     }
-    std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
-                                 active.channel[2].angle(known)};
-    std::optional<double> throttle;
+    const std::array<double, 3> angles{active.channel[0].angle(known), active.channel[1].angle(known),
+                                       active.channel[2].angle(known)};
     if constexpr (!std::same_as<Guide, NoGuidance>) {
-      if (active.guidance_mode != 0) throttle = guide(active, t, x, known, angles);
+      if (active.guidance_mode != 0) return guided(active, t, x, v_air, angles, known, full);
     }
     if (active.acceleration_steering) return steer_by_equations(active, t, x, v_air, angles, known);
-    return forces(active, t, x, v_air, angles, throttle, known, full);
+    return forces(active, t, x, v_air, angles, std::nullopt, known, full);
   }
 
-  /// The user guidance's commands at (t, x): its angles replace those of `angles` it gives; its
-  /// throttle is returned. Non-finite angles and a throttle outside [0, 1] are `DomainError`s.
-  std::optional<double> guide(const PhaseData& active, double t, const State3<double>& x, const FlightVariables& known,
-                              std::array<double, 3>& angles) const {
+  /// The right-hand side with the user guidance's commands at (t, x): its angles replace those
+  /// of the channels' `angles` it gives, and its throttle full throttle. Non-finite angles and a
+  /// throttle outside [0, 1] are `DomainError`s.
+  State3<double> guided(const PhaseData& active, double t, const State3<double>& x, const Vector3<Eci>& v_air,
+                        std::array<double, 3> angles, FlightVariables& known, bool full) const {
     const GuidanceCommand command = guidance_(GuidanceInput{active.guidance_mode, t, x, known});
     const std::optional<double>* given[3] = {&command.roll, &command.yaw, &command.pitch};
     ErrorLocation where;
@@ -345,7 +345,7 @@ class Simulator {
                             std::to_string(*command.throttle) + ", outside [0, 1]",
                         "command a throttle in [0, 1]", where);
     }
-    return command.throttle;
+    return forces(active, t, x, v_air, angles, command.throttle, known, full);
   }
 
   /// The rest of the right-hand side once the angles (roll, yaw, pitch) are known: the attitude,
@@ -401,7 +401,7 @@ class Simulator {
     Vector3<Eci> acceleration = C_body_eci.inverse_times(force) / x.mass + gravity_.acceleration(x.position);
     constrain(active.constraint, x, acceleration);
     known.throttle = throttle;
-    known.sensed_acceleration = force.norm() / x.mass;
+    if (full || active.computes_load_rate) known.sensed_acceleration = force.norm() / x.mass;
     if (full) {
       known.thrust = throttle * full_thrust.norm();
       known.mass_flow = mass_flow;
@@ -412,17 +412,27 @@ class Simulator {
       known.relative_speed_rate = rates.relative_speed_rate;
       known.relative_flight_path_angle_rate = rates.relative_flight_path_angle_rate;
     }
-    const State3<double> derivative = active.heats
-                                          ? State3<double>{x.velocity, acceleration, -mass_flow, known.heat_rate,
-                                                           active.heating.indicator_rate(known)}
-                                          : State3<double>{x.velocity, acceleration, -mass_flow};
+    if (!active.heats) {
+      known.heat_rate_rate = 0.0;
+      if (full)
+        known.sensed_acceleration_rate =
+            load_rate(active, t, x, {x.velocity, acceleration, -mass_flow}, angles, throttle);
+      return {x.velocity, acceleration, -mass_flow};
+    }
+    const State3<double> derivative{x.velocity, acceleration, -mass_flow, known.heat_rate,
+                                    active.heating.indicator_rate(known)};
     if (full) {
-      known.heat_rate_rate = active.heats ? heat_rate_rate(active, t, x, derivative) : 0.0;
-      known.sensed_acceleration_rate = active.computes_load_rate
-                                           ? sensed_acceleration_rate(active, t, x, derivative, angles, throttle)
-                                           : std::numeric_limits<double>::quiet_NaN();
+      known.heat_rate_rate = heat_rate_rate(active, t, x, derivative);
+      known.sensed_acceleration_rate = load_rate(active, t, x, derivative, angles, throttle);
     }
     return derivative;
+  }
+
+  /// `sensed_acceleration_rate` where the phase computes it, else NaN.
+  double load_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f,
+                   const std::array<double, 3>& angles, double throttle) const {
+    return active.computes_load_rate ? sensed_acceleration_rate(active, t, x, f, angles, throttle)
+                                     : std::numeric_limits<double>::quiet_NaN();
   }
 
   /// d|A_s|/dt along the motion `f` at (t, x) with the attitude angles `angles` and the throttle
