@@ -114,3 +114,22 @@ TEST_CASE("a continued run keeps the phases it adds and flies them with the prev
   expected.push_back({.name = "lower", .end = {"altitude", 25000.0}});
   CHECK(runs[1].trajectory.final.state.position.components() == flight.run(expected).final.state.position.components());
 }
+
+TEST_CASE("a run's change may read the runs before: the TPS one run sizes is flown by the next") {
+  const auto flight = simulator();
+  post::RunInput base{.phases = phases()};
+  // One 100 m^2 panel of 2 kg/m^2 per 10^8 J/m^2 of heat load.
+  base.phases[0].heating = post::Aeroheating{
+      .rate = post::ChapmanHeating{.nose_radius = 1.0},
+      .panels = {{.area = 100.0, .heat_ratio = 1.0, .unit_mass = post::Table<1>({0.0, 1e9}, {0.0, 20.0})}}};
+  const auto sized = [](post::RunInput& in, const std::vector<post::RunRecord>& before) {
+    in.phases[0].stage->structure_mass += before.back().trajectory.final.variables.tps_mass;
+  };
+  const auto runs =
+      post::multiple_runs(flight, base, kNewton, post::Run{"bare", [](post::RunInput&) {}}, post::Run{"sized", sized});
+  const double tps = runs[0].trajectory.final.variables.tps_mass;
+  CHECK(tps == doctest::Approx(100.0 * 20.0 * runs[0].trajectory.final.variables.heat_load / 1e9));
+  CHECK(tps > 100.0);
+  CHECK(runs[1].trajectory.phase_starts[0].state.mass == 90000.0 + tps);
+  CHECK(runs[1].trajectory.final.variables.time != runs[0].trajectory.final.variables.time);
+}

@@ -39,8 +39,10 @@ struct RunInput {
 /// of the controls it shares by name).
 enum class RunStart { input, previous_result };
 
-/// \brief One run of a study: its name, where it starts, and `change(RunInput&)`, any callable
-/// that adds, changes or deletes data.
+/// \brief One run of a study: its name, where it starts, and `change`, any callable that adds,
+/// changes or deletes data: `change(RunInput&)`, or `change(RunInput&, const
+/// std::vector<RunRecord>& before)` to read the runs before it (to size the vehicle from the
+/// previous run's `tps_mass`, say).
 template <class Change>
 struct Run {
   std::string name;
@@ -95,7 +97,11 @@ std::vector<RunRecord> multiple_runs(const Simulator& simulator, RunInput base, 
   RunInput input = std::move(base);
   const auto one = [&](const auto& run) {
     try {
-      run.change(input);
+      if constexpr (requires { run.change(input, records); }) {
+        run.change(input, std::as_const(records));
+      } else {
+        run.change(input);
+      }
       RunInput start = run.start == RunStart::previous_result && !records.empty()
                            ? detail::continued(simulator, records.back(), input)
                            : input;
