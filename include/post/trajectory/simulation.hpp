@@ -435,29 +435,32 @@ class Simulator {
                                      : std::numeric_limits<double>::quiet_NaN();
   }
 
-  /// d|A_s|/dt along the motion `f` at (t, x) with the attitude angles `angles` and the throttle
-  /// held: the central difference of the sensed acceleration at (t +- d, x +- d f) with d = 1 ms.
-  double sensed_acceleration_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f,
-                                  const std::array<double, 3>& angles, double throttle) const {
+  /// The rate along the motion `f` at (t, x) of `value(t, x)`: the central difference at
+  /// (t +- d, x +- d f) with d = 1 ms, whose error d^2 value''' / 6 is far below the models'.
+  template <class Value>
+  static double rate_along(double t, const State3<double>& x, const State3<double>& f, const Value& value) {
     constexpr double d = 1e-3;
-    const auto sensed = [&](double s) {
-      FlightVariables at;
-      const State3<double> y = x + f * s;
-      const Vector3<Eci> v_air = variables_before_attitude(active, t + s, y, true, at);
-      forces(active, t + s, y, v_air, angles, throttle, at, false);
-      return at.sensed_acceleration;
-    };
-    return (sensed(d) - sensed(-d)) / (2.0 * d);
+    return (value(t + d, x + f * d) - value(t - d, x - f * d)) / (2.0 * d);
   }
 
-  /// d(heat rate)/dt along the motion `f` at (t, x): the central difference of the heat rate at
-  /// (t +- d, x +- d f) with d = 1 ms, whose error d^2 q''' / 6 is far below the model's.
+  /// d|A_s|/dt along the motion `f` with the attitude angles `angles` and the throttle held.
+  double sensed_acceleration_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f,
+                                  const std::array<double, 3>& angles, double throttle) const {
+    return rate_along(t, x, f, [&](double s, const State3<double>& y) {
+      FlightVariables at;
+      const Vector3<Eci> v_air = variables_before_attitude(active, s, y, true, at);
+      forces(active, s, y, v_air, angles, throttle, at, false);
+      return at.sensed_acceleration;
+    });
+  }
+
+  /// d(heat rate)/dt along the motion `f`.
   double heat_rate_rate(const PhaseData& active, double t, const State3<double>& x, const State3<double>& f) const {
-    constexpr double d = 1e-3;
-    FlightVariables ahead, behind;
-    variables_before_attitude(active, t + d, x + f * d, active.heating_needs_angles, ahead);
-    variables_before_attitude(active, t - d, x - f * d, active.heating_needs_angles, behind);
-    return (ahead.heat_rate - behind.heat_rate) / (2.0 * d);
+    return rate_along(t, x, f, [&](double s, const State3<double>& y) {
+      FlightVariables at;
+      variables_before_attitude(active, s, y, active.heating_needs_angles, at);
+      return at.heat_rate;
+    });
   }
 
   /// Generalized acceleration steering (seed eq. 24): Newton's iteration on the unknowns, from
