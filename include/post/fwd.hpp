@@ -77,16 +77,17 @@ class MeteorologicWind;
 
 // trajectory/phase.hpp
 template <Scalar T = double>
-struct Stage;
-template <Scalar T = double>
 struct EndCriterion;
 template <Scalar T = double>
 struct PhaseInput;
 template <Scalar T = double>
 struct InterruptEvent;
-// trajectory/state3.hpp
+// dynamics/state3.hpp
 template <Scalar T = double>
 struct State3;
+// vehicle/stage.hpp
+template <Scalar T = double>
+struct Stage;
 // vehicle/
 template <Scalar T = double>
 struct EngineConditions;

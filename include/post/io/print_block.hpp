@@ -16,8 +16,8 @@
 #include "post/core/error.hpp"
 #include "post/core/units.hpp"
 #include "post/planet/geopotential.hpp"
-#include "post/trajectory/flight_variables.hpp"
 #include "post/trajectory/simulation_result.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

@@ -18,10 +18,10 @@
 #include "post/io/json.hpp"
 #include "post/optimize/search.hpp"
 #include "post/optimize/trajectory_problem.hpp"
-#include "post/trajectory/flight_variables.hpp"
 #include "post/trajectory/phase.hpp"
 #include "post/trajectory/simulation_options.hpp"
 #include "post/trajectory/simulation_result.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

@@ -16,12 +16,13 @@
 #include <vector>
 
 #include "post/core/error.hpp"
+#include "post/dynamics/launch_site.hpp"
 #include "post/fwd.hpp"
 #include "post/optimize/nonlinear_program.hpp"
-#include "post/trajectory/flight_variables.hpp"
 #include "post/trajectory/phase.hpp"
 #include "post/trajectory/simulation_options.hpp"
 #include "post/trajectory/simulation_result.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

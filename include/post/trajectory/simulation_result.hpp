@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "post/trajectory/flight_variables.hpp"
-#include "post/trajectory/state3.hpp"
+#include "post/dynamics/state3.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

@@ -1,7 +1,7 @@
 // Downrange and crossrange (range_reference.hpp) against the along-track and cross-track
 // distances of spherical trigonometry, and on the equator against longitude and latitude.
 
-#include <post/trajectory/range_reference.hpp>
+#include <post/dynamics/range_reference.hpp>
 
 #include <cmath>
 #include <numbers>

@@ -12,7 +12,7 @@
 
 #include "post/core/error.hpp"
 #include "post/core/table.hpp"
-#include "post/trajectory/flight_variables.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

@@ -1,4 +1,4 @@
-#include <post/trajectory/coefficient_aerodynamics.hpp>
+#include <post/vehicle/coefficient_aerodynamics.hpp>
 #include <post/vehicle/lift_drag_aerodynamics.hpp>
 
 #include <cmath>

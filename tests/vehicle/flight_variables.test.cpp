@@ -1,4 +1,4 @@
-#include <post/trajectory/flight_variables.hpp>
+#include <post/vehicle/flight_variables.hpp>
 
 #include <string>
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "post/core/error.hpp"
-#include "post/trajectory/flight_variables.hpp"
+#include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 

@@ -1,4 +1,4 @@
-#include <post/trajectory/flight_path_rates.hpp>
+#include <post/dynamics/flight_path_rates.hpp>
 
 #include <cmath>
 

@@ -14,8 +14,8 @@
 #include "post/core/error.hpp"
 #include "post/core/table.hpp"
 #include "post/core/units.hpp"
-#include "post/trajectory/flight_variables.hpp"
-#include "post/trajectory/variable_table.hpp"
+#include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/variable_table.hpp"
 
 namespace post {
 

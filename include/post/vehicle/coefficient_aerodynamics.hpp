@@ -17,9 +17,9 @@
 #include "post/core/scalar.hpp"
 #include "post/core/table.hpp"
 #include "post/core/vector.hpp"
-#include "post/trajectory/flight_variables.hpp"
-#include "post/trajectory/variable_table.hpp"
 #include "post/vehicle/aerodynamic_force.hpp"
+#include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/variable_table.hpp"
 
 namespace post {
 
