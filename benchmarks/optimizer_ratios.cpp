@@ -30,7 +30,7 @@ namespace {
 using namespace ascent_optimization;
 
 /// The evaluations a run made in phases `k` on.
-std::size_t evaluations_from(const post::SimulationResult& r, std::size_t k) {
+std::size_t evaluations_from(const post::SimulationResult<>& r, std::size_t k) {
   return std::accumulate(r.phase_evaluations.begin() + static_cast<std::ptrdiff_t>(k), r.phase_evaluations.end(),
                          std::size_t{0});
 }
@@ -38,7 +38,7 @@ std::size_t evaluations_from(const post::SimulationResult& r, std::size_t k) {
 void restart_counts(post::bench::Report& report, const Problem& problem) {
   const Eigen::VectorXd u = problem.initial();
   const auto nominal = problem.evaluate(u);
-  const post::SimulationResult& n = nominal.result;
+  const post::SimulationResult<>& n = nominal.result;
   const double t0 = n.phase_starts.front().variables.time, tf = n.final.variables.time;
   std::size_t measured = evaluations_from(n, 0), full = measured;
   double formula_evaluations = static_cast<double>(measured), formula_time = 1.0;

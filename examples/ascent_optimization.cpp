@@ -68,7 +68,7 @@ void print_json(const post::SearchResult& result, const Problem& problem) {
 
 int write_outputs(const post::SearchResult& result, const Problem& problem, const std::filesystem::path& folder) {
   example::write_search(folder, result, problem, "burnout_weight_lb", kPoundForce);
-  const post::SimulationResult optimal = problem.evaluate(result.controls).result;
+  const post::SimulationResult<> optimal = problem.evaluate(result.controls).result;
   {
     std::ofstream csv(folder / "profile.csv");
     post::write_profile(csv, optimal,

@@ -85,7 +85,7 @@ struct Guess {
 };
 
 /// Level flight heading east over the equator at the guess.
-inline post::LaunchSite start(const Guess& guess = {}) {
+inline post::LaunchSite<> start(const Guess& guess = {}) {
   return {.altitude = guess.altitude_ft * kFoot,
           .relative_speed = guess.speed_ft_s * kFoot,
           .relative_heading = 90.0 * kDegree};
@@ -117,13 +117,13 @@ inline post::SearchFormulation formulation(const Guess& guess = {}) {
   post::SearchFormulation search;
   search.controls = {
       {.name = "altitude_ft",
-       .handle = post::control::Start{&post::LaunchSite::altitude},
+       .handle = post::control::Start{&post::LaunchSite<>::altitude},
        .initial = guess.altitude_ft,
        .perturbation = 1.0,
        .unit = kFoot,
        .scale = 5000.0},
       {.name = "speed_ft_s",
-       .handle = post::control::Start{&post::LaunchSite::relative_speed},
+       .handle = post::control::Start{&post::LaunchSite<>::relative_speed},
        .initial = guess.speed_ft_s,
        .perturbation = 0.01,
        .unit = kFoot,

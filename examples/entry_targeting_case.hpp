@@ -18,7 +18,7 @@ const double kDegree = post::kRadiansPerDegree<double>;  // rad
 
 /// The entry interface: 5 deg N, 160 deg W, 400 000 ft, 7.4 km/s relative; the flight-path angle
 /// and heading are the controls' initial guess.
-inline post::LaunchSite entry_interface(double flight_path_deg = -1.2, double heading_deg = 45.0) {
+inline post::LaunchSite<> entry_interface(double flight_path_deg = -1.2, double heading_deg = 45.0) {
   return {.geocentric_latitude = 5.0 * kDegree,
           .longitude = -160.0 * kDegree,
           .altitude = 121920.0,
@@ -55,12 +55,12 @@ inline post::SearchFormulation formulation(double flight_path_deg = -1.2, double
   post::SearchFormulation search;
   search.controls = {
       {.name = "entry_flight_path_deg",
-       .handle = post::control::Start{&post::LaunchSite::relative_flight_path_angle},
+       .handle = post::control::Start{&post::LaunchSite<>::relative_flight_path_angle},
        .initial = flight_path_deg,
        .perturbation = 1e-5,
        .unit = kDegree},
       {.name = "entry_heading_deg",
-       .handle = post::control::Start{&post::LaunchSite::relative_heading},
+       .handle = post::control::Start{&post::LaunchSite<>::relative_heading},
        .initial = heading_deg,
        .perturbation = 1e-5,
        .unit = kDegree},

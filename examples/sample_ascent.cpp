@@ -32,7 +32,7 @@ double english(double si, Dimension dimension) {
   return post::from_si(si, dimension, UnitSystem::english);
 }
 
-void print_state(const char* label, const post::TrajectorySample& s) {
+void print_state(const char* label, const post::TrajectorySample<>& s) {
   const auto& v = s.variables;
   const auto& r = s.state.position;
   const auto& u = s.state.velocity;
@@ -47,13 +47,13 @@ void print_state(const char* label, const post::TrajectorySample& s) {
               v.throttle);
 }
 
-const post::TrajectorySample& at_time(const post::SimulationResult& result, double time) {
+const post::TrajectorySample<>& at_time(const post::SimulationResult<>& result, double time) {
   for (const auto& s : result.samples)
     if (std::abs(s.variables.time - time) < 1e-9) return s;
   throw std::runtime_error("no sample at t = " + std::to_string(time) + " s");
 }
 
-void print_json(const post::SimulationResult& result) {
+void print_json(const post::SimulationResult<>& result) {
   std::cout << "{\"events\": [";
   for (std::size_t i = 0; i < result.events.size(); ++i) {
     const auto& e = result.events[i].after.variables;
@@ -72,7 +72,7 @@ void print_json(const post::SimulationResult& result) {
             << ", \"longitude_deg\": " << example::shortest(b.longitude * kDegreesPerRadian) << "}}\n";
 }
 
-int write_outputs(const post::SimulationResult& result, const std::filesystem::path& folder) {
+int write_outputs(const post::SimulationResult<>& result, const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
   const auto csv_path = folder / "profile.csv";
   std::ofstream csv(csv_path);

@@ -76,7 +76,7 @@ inline post::Stage<> second_stage() {
 }
 
 /// Launch at geocentric latitude 28.5 deg, longitude 279.4 deg, azimuth 90 deg, on the pad.
-inline post::LaunchSite launch_site() {
+inline post::LaunchSite<> launch_site() {
   const double deg = post::kRadiansPerDegree<double>;
   return {28.5 * deg, 279.4 * deg, 0.0, 90.0 * deg};
 }

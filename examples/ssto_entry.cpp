@@ -37,13 +37,13 @@ struct Summary {
   double tps_weight_lb = 0.0;
 };
 
-Summary summarize(const post::SimulationResult& flight) {
+Summary summarize(const post::SimulationResult<>& flight) {
   Summary s;
-  for (const post::TrajectorySample& sample : flight.samples) {
+  for (const post::TrajectorySample<>& sample : flight.samples) {
     s.max_heat_rate_btu = std::max(s.max_heat_rate_btu, sample.variables.heat_rate / kBtuPerFt2S);
     s.max_sensed_accel_g = std::max(s.max_sensed_accel_g, sample.variables.sensed_acceleration / kG0);
   }
-  const post::FlightVariables& end = flight.final.variables;
+  const post::FlightVariables<>& end = flight.final.variables;
   s.crossrange_nmi = end.crossrange / kNauticalMile;
   s.total_heat_btu = end.heat_load / kBtuPerFt2;
   s.final_time_s = end.time;
@@ -93,7 +93,7 @@ void print_run(const post::RunRecord& run) {
   }
 }
 
-void write_profile(const post::SimulationResult& flight, const std::filesystem::path& path) {
+void write_profile(const post::SimulationResult<>& flight, const std::filesystem::path& path) {
   std::ofstream csv(path);
   csv << "phase,time_s,altitude_ft,relative_speed_ft_s,mach,heat_rate_btu_ft2_s,heat_load_btu_ft2,sensed_accel_g,"
          "bank_deg,alpha_deg,latitude_deg,longitude_deg,downrange_nmi,crossrange_nmi\n";
@@ -101,7 +101,7 @@ void write_profile(const post::SimulationResult& flight, const std::filesystem::
   for (std::size_t i = 0; i < flight.samples.size(); ++i) {
     while (phase + 1 < flight.phase_sample.size() && i >= flight.phase_sample[phase + 1])
       ++phase;
-    const post::FlightVariables& v = flight.samples[i].variables;
+    const post::FlightVariables<>& v = flight.samples[i].variables;
     csv << flight.phase_names[phase] << ',' << example::shortest(v.time) << ',' << example::shortest(v.altitude / kFoot)
         << ',' << example::shortest(v.relative_speed / kFoot) << ',' << example::shortest(v.mach) << ','
         << example::shortest(v.heat_rate / kBtuPerFt2S) << ',' << example::shortest(v.heat_load / kBtuPerFt2) << ','

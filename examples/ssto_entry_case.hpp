@@ -55,7 +55,7 @@ inline post::Planet<double> earth() {
 /// The entry interface: 400 000 ft over (0, 0) with the deck's inertial speed 25 600 ft/s,
 /// flight-path angle -0.8 deg and azimuth 90 deg, converted to the planet-relative velocity the
 /// simulator starts from by subtracting the surface's velocity `omega r cos(latitude)` east.
-inline post::LaunchSite entry_interface() {
+inline post::LaunchSite<> entry_interface() {
   const post::Planet<double> planet = earth();
   const double latitude = 0.0, altitude = 400000.0 * kFoot;
   const double v = 25600.0 * kFoot, gamma = -0.8 * kDegree, azimuth = 90.0 * kDegree;
@@ -204,7 +204,7 @@ inline post::SteeringTable<> angle_of_attack() {
 /// heat load (BTU/ft^2) and in a time of 1 500, 1 800 or 2 700 s. Our choice: the 1 800 s row,
 /// the one nearest the entry's duration, with its breakpoints e^5.858 ... e^10.463 BTU/ft^2
 /// interpolated linearly in the heat load (POST interpolates in its logarithm).
-inline std::vector<post::ThermalProtectionPanel> tps_panels() {
+inline std::vector<post::ThermalProtectionPanel<>> tps_panels() {
   const std::vector<double> areas_ft2{3288.0, 2955.0, 803.0, 1844.0, 297.0, 1408.0, 980.0, 240.0, 140.0, 0.0};
   const std::vector<double> ratios{0.06, 0.17, 0.43, 0.78, 0.97, 1.12, 1.62, 2.5, 3.5, 0.0};
   const std::vector<double> log_heat{5.858, 6.908, 8.294, 9.21, 9.903, 10.463};
@@ -223,8 +223,8 @@ inline std::vector<post::ThermalProtectionPanel> tps_panels() {
 }
 
 /// The stagnation-point heat rate by Chapman's equation with the deck's 1 ft nose radius (RN).
-inline post::Aeroheating heating() {
-  post::ChapmanHeating chapman;
+inline post::Aeroheating<> heating() {
+  post::ChapmanHeating<> chapman;
   chapman.nose_radius = 1.0 * kFoot;
   return {.rate = chapman, .indicator_factor = {}, .panels = tps_panels()};
 }

@@ -75,19 +75,13 @@ class GeographicWind;
 template <Scalar T = double>
 class MeteorologicWind;
 
-// trajectory/phase.hpp
-template <Scalar T = double>
-struct EndCriterion;
-template <Scalar T = double>
-struct PhaseInput;
-template <Scalar T = double>
-struct InterruptEvent;
-// dynamics/state3.hpp
-template <Scalar T = double>
-struct State3;
-// vehicle/stage.hpp
-template <Scalar T = double>
-struct Stage;
+// vehicle/model_set.hpp
+template <class... Lists>
+struct ModelSet;
+/// \brief The default model set: every engine, aerodynamic model, steering law, heat-rate model
+/// and integrator, chosen per phase at run time.
+using AllModels = ModelSet<>;
+
 // vehicle/
 template <Scalar T = double>
 struct EngineConditions;
@@ -100,6 +94,10 @@ struct RocketEngine;
 template <Scalar T = double>
 class LiftDragAerodynamics;
 template <Scalar T = double>
+struct CoefficientTerm;
+template <Scalar T = double>
+class CoefficientAerodynamics;
+template <Scalar T = double>
 struct SteeringPolynomial;
 template <Scalar T = double>
 struct SteeringTable;
@@ -107,5 +105,65 @@ template <Scalar T = double>
 struct SteeringToEvent;
 template <Scalar T = double>
 struct SteeringFeedback;
+template <Scalar T = double>
+struct SteeringEquation;
+template <Scalar T = double>
+struct AccelerationSteering;
+template <Scalar T = double>
+struct VariablesBeforeAttitude;
+template <Scalar T = double>
+struct VariablesAfterAttitude;
+template <Scalar T = double>
+struct FlightVariables;
+template <Scalar T = double>
+struct FlightVariableInfo;
+template <Scalar T = double>
+class VariableTable;
+template <Scalar T = double>
+struct NoHeating;
+template <Scalar T = double>
+struct ChapmanHeating;
+template <Scalar T = double>
+struct TableHeating;
+template <Scalar T = double>
+struct UserHeating;
+template <Scalar T = double>
+struct ThermalProtectionPanel;
+template <Scalar T = double, class Models = AllModels>
+struct Aeroheating;
+template <Scalar T = double, class Models = AllModels>
+struct Stage;
+
+// dynamics/
+template <Scalar T = double>
+struct LaunchSite;
+template <Scalar T = double>
+struct State3;
+template <Scalar T = double>
+struct State6;
+template <Scalar T = double>
+struct GuidanceInput;
+template <Scalar T = double>
+struct GuidanceCommand;
+template <Scalar T = double>
+struct RigidBodyStart;
+template <Scalar T = double, class Models = AllModels>
+struct PhaseData;
+
+// trajectory/
+template <Scalar T = double>
+struct EndCriterion;
+template <Scalar T = double>
+struct TimeReference;
+template <Scalar T = double, class Models = AllModels>
+struct PhaseInput;
+template <Scalar T = double, class Models = AllModels>
+struct InterruptEvent;
+template <Scalar T = double, class State = State3<T>>
+struct TrajectorySample;
+template <Scalar T = double, class State = State3<T>>
+struct EventRecord;
+template <Scalar T = double, class State = State3<T>>
+struct SimulationResult;
 
 }  // namespace post

@@ -4,6 +4,8 @@
 
 #include "post/core.hpp"
 #include "post/planet.hpp"
+#include "post/vehicle.hpp"
+#include "post/dynamics.hpp"
 #include "post/trajectory.hpp"
 #include "post/io.hpp"
 #include "post/optimize.hpp"

@@ -19,10 +19,10 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-post::SimulationResult two_burns() {
+post::SimulationResult<> two_burns() {
   const post::Planet<double> planet{"free space", 6.4e6, 6.4e6, 1.0, 0, 0, 0, 0};
   const post::Simulator<post::NoAtmosphere<>> simulator(planet, post::NoAtmosphere<>(),
-                                                        post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                        post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   const post::Stage<> stage{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}};
   return simulator.run({{.name = "first", .stage = stage, .step = 1.0, .end = {"time", 10.0}},
                         {.name = "second", .end = {"time_since_event", 10.0}}});
@@ -54,7 +54,7 @@ TEST_CASE("a print block converts to the chosen units and prints both sides of e
 TEST_CASE("two events at one time both print, and the stream's format is left as it was") {
   const post::Planet<double> planet{"free space", 6.4e6, 6.4e6, 1.0, 0, 0, 0, 0};
   const post::Simulator<post::NoAtmosphere<>> simulator(planet, post::NoAtmosphere<>(),
-                                                        post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                        post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   const post::Stage<> stage{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}};
   const auto result = simulator.run({{.name = "a", .stage = stage, .step = 1.0, .end = {"time", 4.0}},
                                      {.name = "b", .end = {"time_since_event", 0.0}},

@@ -119,8 +119,8 @@ TEST_CASE("a run's change may read the runs before: the TPS one run sizes is flo
   const auto flight = simulator();
   post::RunInput base{.phases = phases()};
   // One 100 m^2 panel of 2 kg/m^2 per 10^8 J/m^2 of heat load.
-  base.phases[0].heating = post::Aeroheating{
-      .rate = post::ChapmanHeating{.nose_radius = 1.0},
+  base.phases[0].heating = post::Aeroheating<>{
+      .rate = post::ChapmanHeating<>{.nose_radius = 1.0},
       .panels = {{.area = 100.0, .heat_ratio = 1.0, .unit_mass = post::Table<1>({0.0, 1e9}, {0.0, 20.0})}}};
   const auto sized = [](post::RunInput& in, const std::vector<post::RunRecord>& before) {
     in.phases[0].stage->structure_mass += before.back().trajectory.final.variables.tps_mass;

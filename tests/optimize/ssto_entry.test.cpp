@@ -18,9 +18,9 @@ using namespace ssto_entry;
 
 namespace {
 
-double peak(const post::SimulationResult& flight, double post::FlightVariables::*field) {
+double peak(const post::SimulationResult<>& flight, post::FlightVariable<double> field) {
   double most = -INFINITY;
-  for (const post::TrajectorySample& s : flight.samples)
+  for (const post::TrajectorySample<>& s : flight.samples)
     most = std::max(most, s.variables.*field);
   return most;
 }
@@ -46,7 +46,7 @@ TEST_CASE("the pull-out bank angle is the one POST converged to") {
   CHECK(deck.final.variables.heat_rate / kBtuPerFt2S == doctest::Approx(kMaxHeatRateBtu).epsilon(5e-4));
   // The run ends at the peak: Qdot = 0 there, and no sample before it is hotter.
   CHECK(std::abs(deck.final.variables.heat_rate_rate / kBtuPerFt2S2) < 1e-6);
-  CHECK(peak(deck, &post::FlightVariables::heat_rate) <= deck.final.variables.heat_rate * (1.0 + 1e-9));
+  CHECK(peak(deck, &post::FlightVariables<>::heat_rate) <= deck.final.variables.heat_rate * (1.0 + 1e-9));
 
   const post::TrajectoryProblem<Simulator> problem(flight, pull_out_phases(), pull_out_search());
   const post::SearchResult result = post::newton_raphson(problem, options());
@@ -63,7 +63,7 @@ TEST_CASE("run 2 holds the boundaries and departs at the latest time that reache
     REQUIRE(run.search);
     REQUIRE(run.search->status == post::SearchStatus::converged);
   }
-  const post::SimulationResult& path = runs[1].trajectory;
+  const post::SimulationResult<>& path = runs[1].trajectory;
   CHECK(std::abs(path.final.variables.crossrange / kNauticalMile - kCrossrangeNmi) <= 5.0);
   CHECK(path.final.variables.altitude / kFoot == doctest::Approx(50000.0));
 
@@ -79,8 +79,8 @@ TEST_CASE("run 2 holds the boundaries and departs at the latest time that reache
   REQUIRE(last > first + 50);
   for (std::size_t i = first; i < last; ++i)
     CHECK(path.samples[i].variables.heat_rate / kBtuPerFt2S >= 0.985 * kMaxHeatRateBtu);
-  CHECK(peak(path, &post::FlightVariables::heat_rate) / kBtuPerFt2S <= kMaxHeatRateBtu * 1.0002);
-  CHECK(peak(path, &post::FlightVariables::sensed_acceleration) / kG0 <= kMaxSensedAccelG * 1.02);
+  CHECK(peak(path, &post::FlightVariables<>::heat_rate) / kBtuPerFt2S <= kMaxHeatRateBtu * 1.0002);
+  CHECK(peak(path, &post::FlightVariables<>::sensed_acceleration) / kG0 <= kMaxSensedAccelG * 1.02);
 
   // The departure banks end at their bound 0 (un-banking sooner would have to shorten the time
   // on the g-boundary), and the crossrange then fixes the departure time: a bisection on it,

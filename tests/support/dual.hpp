@@ -17,6 +17,7 @@ struct Dual {
   Dual() = default;
   Dual(double v) : value(v) {}  // NOLINT(google-explicit-constructor): constants convert
   Dual(double v, double d) : value(v), derivative(d) {}
+  explicit operator double() const { return value; }
 
   Dual& operator+=(const Dual& b) { return *this = *this + b; }
   Dual& operator-=(const Dual& b) { return *this = *this - b; }
@@ -55,6 +56,8 @@ struct Dual {
     const double r2 = x.value * x.value + y.value * y.value;
     return {std::atan2(y.value, x.value), (x.value * y.derivative - y.value * x.derivative) / r2};
   }
+  friend Dual hypot(const Dual& x, const Dual& y) { return sqrt(x * x + y * y); }
+  friend Dual floor(const Dual& a) { return {std::floor(a.value), 0.0}; }
   friend Dual abs(const Dual& a) { return a.value < 0 ? -a : a; }
   friend bool isnan(const Dual& a) { return std::isnan(a.value); }
   friend bool isfinite(const Dual& a) { return std::isfinite(a.value) && std::isfinite(a.derivative); }

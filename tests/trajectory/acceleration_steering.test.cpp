@@ -21,12 +21,12 @@ using Simulator = post::Simulator<post::UsStandard1962<>>;
 /// Level flight east at 20 km and 1.5 km/s.
 Simulator in_flight() {
   return {post::planets::spherical_earth(), post::UsStandard1962<>(),
-          post::LaunchSite{.altitude = 20000.0, .relative_speed = 1500.0, .relative_heading = 1.5707963267948966}};
+          post::LaunchSite<>{.altitude = 20000.0, .relative_speed = 1500.0, .relative_heading = 1.5707963267948966}};
 }
 
 /// 10 t with a 500 kN rocket and lift/drag tables C_L = 2 alpha, C_D = 0.05 + 1.5 alpha^2 on 10 m^2,
 /// flown in aerodynamic angles, bank and sideslip zero; the pitch channel (alpha) starts at 0.
-post::PhaseInput<> powered_flight(post::AccelerationSteering steering, double duration = 20.0) {
+post::PhaseInput<> powered_flight(post::AccelerationSteering<> steering, double duration = 20.0) {
   std::vector<double> alpha, mach{0.5, 10.0}, lift, drag;
   for (int a = -10; a <= 20; a += 2)
     alpha.push_back(a * 0.01745329251994330);
@@ -38,7 +38,9 @@ post::PhaseInput<> powered_flight(post::AccelerationSteering steering, double du
   }
   const post::TableOptions<double> cubic{.interpolation = post::Interpolation::cubic};
   return {.name = "boost",
-          .stage = post::Stage<>{4000.0, 6000.0, {post::RocketEngine<>{5.0e5, 300.0, 0.0}},
+          .stage = post::Stage<>{4000.0,
+                                 6000.0,
+                                 {post::RocketEngine<>{5.0e5, 300.0, 0.0}},
                                  post::LiftDragAerodynamics<>(10.0, post::Table<2>({alpha, mach}, drag, cubic),
                                                               post::Table<2>({alpha, mach}, lift, cubic))},
           .attitude = post::AttitudeAngles::aerodynamic,
@@ -51,7 +53,7 @@ post::PhaseInput<> powered_flight(post::AccelerationSteering steering, double du
 }
 
 /// The seed's eq. 25: A_xB = 3 g and A_zB = -1 g (lift acts along -z_B) by alpha and throttle.
-post::AccelerationSteering three_g_one_g(double axial_g = 3.0) {
+post::AccelerationSteering<> three_g_one_g(double axial_g = 3.0) {
   return {.unknowns = {post::SteeringUnknown::pitch, post::SteeringUnknown::throttle},
           .equations = {{"sensed_acceleration_x", axial_g * kG0, 1e-8}, {"sensed_acceleration_z", -kG0, 1e-8}}};
 }
@@ -84,21 +86,22 @@ TEST_CASE("the angle of attack and throttle hold A_xB = 3 g and A_zB = 1 g at ev
 TEST_CASE("generalized acceleration steering reports unreachable and unsolvable systems, and bad input") {
   const auto sim = in_flight();
   // 8 g along the axis needs more than full throttle.
-  CHECK_THROWS_WITH_AS(sim.run({powered_flight(three_g_one_g(8.0))}), doctest::Contains("needs throttle"), post::DomainError);
+  CHECK_THROWS_WITH_AS(sim.run({powered_flight(three_g_one_g(8.0))}), doctest::Contains("needs throttle"),
+                       post::DomainError);
   // The altitude does not depend on the steering: no solution, with the best residual and the time.
-  const post::AccelerationSteering unsolvable{
+  const post::AccelerationSteering<> unsolvable{
       .unknowns = {post::SteeringUnknown::pitch},
       .equations = {{"altitude", 0.0, 1.0}},
   };
   CHECK_THROWS_WITH_AS(sim.run({powered_flight(unsolvable)}), doctest::Contains("best residual is 20000 tolerances"),
                        post::DomainError);
   CHECK_THROWS_WITH_AS(sim.run({powered_flight(unsolvable)}), doctest::Contains("t = 0 s"), post::DomainError);
-  const post::AccelerationSteering not_square{.unknowns = {post::SteeringUnknown::pitch, post::SteeringUnknown::yaw},
-                                              .equations = {{"sensed_acceleration_z", -kG0, 1e-6}}};
+  const post::AccelerationSteering<> not_square{.unknowns = {post::SteeringUnknown::pitch, post::SteeringUnknown::yaw},
+                                                .equations = {{"sensed_acceleration_z", -kG0, 1e-6}}};
   CHECK_THROWS_WITH_AS(sim.run({powered_flight(not_square)}), doctest::Contains("1 equations in 2 unknowns"),
                        post::InputError);
-  const post::AccelerationSteering unknown_variable{.unknowns = {post::SteeringUnknown::pitch},
-                                                    .equations = {{"normal_g", 1.0, 1e-6}}};
+  const post::AccelerationSteering<> unknown_variable{.unknowns = {post::SteeringUnknown::pitch},
+                                                      .equations = {{"normal_g", 1.0, 1e-6}}};
   CHECK_THROWS_WITH_AS(sim.run({powered_flight(unknown_variable)}), doctest::Contains("unknown variable 'normal_g'"),
                        post::InputError);
 }

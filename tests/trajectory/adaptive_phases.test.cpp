@@ -40,12 +40,12 @@ std::vector<post::PhaseInput<>> sample_ascent_with(const post::PhaseIntegrator& 
 
 TEST_CASE("an adaptive phase finds an event on speed on its dense output, to its tolerance at the analytic time") {
   const post::Simulator<post::NoAtmosphere<>> sim(free_space(), post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                  post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   post::SimulationOptions options;
   options.event_tolerance = 1e-9;
   const double v_e = kG0 * 300.0, m_dot = 1.0e6 / v_e;
   const double exact = 5.0e4 / m_dot * (1.0 - std::exp(-1000.0 / v_e));  // the rocket equation
-  const auto time_error = [&](const post::PhaseIntegrator& integrator, post::SimulationResult* out = nullptr) {
+  const auto time_error = [&](const post::PhaseIntegrator& integrator, post::SimulationResult<>* out = nullptr) {
     auto result = sim.run({{.name = "burn",
                             .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}},
                             .integrator = integrator,
@@ -62,7 +62,7 @@ TEST_CASE("an adaptive phase finds an event on speed on its dense output, to its
     control.absolute_tolerance = tolerance * 1e3;
     return post::PhaseIntegrator(post::AdamsIntegration{control});
   };
-  post::SimulationResult dopri5, dop853;
+  post::SimulationResult<> dopri5, dop853;
   // The event's time is as accurate as the dense output at the event: its error is proportional
   // to the tolerance (measured at 1e-12: 1.3e-11 for DOPRI5's 4th-order dense output, 1e-12 for
   // DOP853's 7th-order one, 1.6e-12 for the Adams interpolant) and falls with it.
@@ -130,7 +130,7 @@ TEST_CASE("an adaptive phase with an unusable step control is rejected with the 
 TEST_CASE("an Encke coast phase on a J2 planet follows a DOP853 coast, with steps in time or in true anomaly") {
   // A horizontal burn from 600 km to about orbital speed, then two orbits of coast.
   const post::Simulator<post::NoAtmosphere<>> sim(post::planets::wgs84(), post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.4, 1.0, 6.0e5, 1.2});
+                                                  post::LaunchSite<>{0.4, 1.0, 6.0e5, 1.2});
   const post::PhaseInput<> burn{.name = "burn",
                                 .stage = post::Stage<>{1.0e4, 5.3e4, {post::RocketEngine<>{1.5e6, 400.0, 0.0}}},
                                 .pitch = post::SteeringPolynomial<>{-1.4, {}},
@@ -166,7 +166,7 @@ TEST_CASE("an Encke coast phase on a J2 planet follows a DOP853 coast, with step
 TEST_CASE("a Laplace coast over a spherical planet is the exact two-body motion; perturbations are refused") {
   const auto earth = post::planets::spherical_earth();
   const post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>> sim(
-      earth, post::NoAtmosphere<>(), post::LaunchSite{0.4, 1.0, 6.0e5, 1.2},
+      earth, post::NoAtmosphere<>(), post::LaunchSite<>{0.4, 1.0, 6.0e5, 1.2},
       post::PointMassGravity<>(earth.gravitational_parameter));
   const post::PhaseInput<> burn{.name = "burn",
                                 .stage = post::Stage<>{1.0e4, 5.3e4, {post::RocketEngine<>{1.5e6, 400.0, 0.0}}},
@@ -192,7 +192,7 @@ TEST_CASE("a Laplace coast over a spherical planet is the exact two-body motion;
   CHECK(std::abs(apoapsis.final.variables.altitude_rate) < 1e-6);
   // On the J2 planet the same coast is refused at its first step.
   const post::Simulator<post::NoAtmosphere<>> oblate(post::planets::wgs84(), post::NoAtmosphere<>(),
-                                                     post::LaunchSite{0.4, 1.0, 6.0e5, 1.2});
+                                                     post::LaunchSite<>{0.4, 1.0, 6.0e5, 1.2});
   CHECK_THROWS_WITH_AS(oblate.run({burn, coast(post::LaplaceIntegration{}, "time_since_event", 9000.0)}),
                        doctest::Contains("two-body"), post::DomainError);
 }

@@ -42,7 +42,7 @@ TEST_CASE("aerodynamic angles set the bank, sideslip and angle of attack relativ
   const Wind wind(post::Table<1>({0.0, 2.0e6}, {20.0, -30.0}), post::Table<1>({0.0, 2.0e6}, {15.0, 40.0}),
                   post::Table<1>({0.0, 2.0e6}, {0.0, 0.0}));
   const post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>, Wind> sim(
-      free_space(), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, 1.0e6, 0.5}, post::PointMassGravity<>(1.0),
+      free_space(), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5}, post::PointMassGravity<>(1.0),
       wind);
   const double alpha = 0.08, beta = -0.03, bank = 0.6;
   const post::PhaseInput<> flown{.name = "angles",
@@ -64,7 +64,7 @@ TEST_CASE("aerodynamic angles set the bank, sideslip and angle of attack relativ
 TEST_CASE("zero inertial aerodynamic angles keep the thrust along the inertial velocity") {
   // Without gravity or drag the path is then a straight line at the rocket-equation speed.
   const post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>> sim(
-      free_space(), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, 1.0e6, 0.5}, post::PointMassGravity<>(1.0));
+      free_space(), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5}, post::PointMassGravity<>(1.0));
   const post::PhaseInput<> along{.name = "along",
                                  .attitude = post::AttitudeAngles::inertial_aerodynamic,
                                  .pitch = constant(0.0),
@@ -82,7 +82,7 @@ TEST_CASE("zero inertial aerodynamic angles keep the thrust along the inertial v
 
 TEST_CASE("aerodynamic angles on the pad, where the air-relative velocity is zero, are a clear error") {
   const post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>> sim(
-      free_space(), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, 0.0, 0.5}, post::PointMassGravity<>(1.0));
+      free_space(), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 0.0, 0.5}, post::PointMassGravity<>(1.0));
   post::PhaseInput<> on_pad = tipped();
   on_pad.attitude = post::AttitudeAngles::aerodynamic;
   CHECK_THROWS_WITH_AS(sim.run({on_pad}), doctest::Contains("zero or vertical"), post::DomainError);

@@ -23,7 +23,7 @@ post::Planet<double> free_space() {
 }
 
 post::Simulator<post::NoAtmosphere<>> simulator() {
-  return {free_space(), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, 1.0e6, 0.5}};
+  return {free_space(), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5}};
 }
 
 /// One engine of 1 MN vacuum thrust and 300 s Isp on 10 t of structure and 40 t of propellant.
@@ -46,7 +46,7 @@ post::SimulationOptions tight() {
   return options;
 }
 
-std::vector<std::string> names(const post::SimulationResult& result) {
+std::vector<std::string> names(const post::SimulationResult<>& result) {
   std::vector<std::string> out;
   for (const auto& e : result.events)
     out.push_back(e.name);

@@ -30,7 +30,7 @@ post::Stage<> booster() {
 TEST_CASE("vertical holddown keeps the vehicle fixed to the rotating pad while the engines burn") {
   const auto planet = post::planets::fisher_1960();
   const post::Simulator<post::NoAtmosphere<>> sim(planet, post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.497, -1.40, 0.0, 1.57});
+                                                  post::LaunchSite<>{0.497, -1.40, 0.0, 1.57});
   const post::PhaseInput<> hold{.name = "hold",
                                 .stage = booster(),
                                 .constraint = post::GroundConstraint::vertical_holddown,
@@ -60,7 +60,7 @@ TEST_CASE("horizontal takeoff keeps the radius and accelerates along the runway 
   // yaw 90 deg) is along the inertial velocity, so |V_I| gains v_e ln(m0/m) while r stays.
   const auto planet = post::planets::spherical_earth();
   const post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>> sim(
-      planet, post::NoAtmosphere<>(), post::LaunchSite{0.0, 0.3, 0.0, 0.0},
+      planet, post::NoAtmosphere<>(), post::LaunchSite<>{0.0, 0.3, 0.0, 0.0},
       post::PointMassGravity<>(planet.gravitational_parameter));
   const post::PhaseInput<> roll{.name = "roll",
                                 .stage = booster(),

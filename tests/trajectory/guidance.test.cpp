@@ -16,16 +16,16 @@ using Simulator = post::Simulator<post::UsStandard1962<>>;
 
 Simulator simulator() {
   return {post::planets::spherical_earth(), post::UsStandard1962<>(post::AboveRange::vacuum),
-          post::LaunchSite{.geocentric_latitude = 0.497, .longitude = -1.41, .azimuth = 1.571}};
+          post::LaunchSite<>{.geocentric_latitude = 0.497, .longitude = -1.41, .azimuth = 1.571}};
 }
 
 constexpr double kPitchRate = -0.002;  // rad/s
 
 /// Pitch over at kPitchRate from vertical, in mode 1; in mode 2, also at half throttle.
 struct PitchOver {
-  post::GuidanceCommand operator()(const post::GuidanceInput& in) const {
+  post::GuidanceCommand<> operator()(const post::GuidanceInput<>& in) const {
     const double y = in.variables.time_since_event;
-    post::GuidanceCommand command;
+    post::GuidanceCommand<> command;
     // The arithmetic of SteeringPolynomial::angle with c0 = 0 and c2 = c3 = 0.
     command.pitch = 0.0 + y * (kPitchRate + y * (0.0 + y * 0.0));
     if (in.mode == 2) command.throttle = 0.5;
@@ -68,13 +68,13 @@ TEST_CASE("bad guidance set-ups and commands are clear errors") {
   CHECK_THROWS_WITH_AS(simulator().run(burn(1)), doctest::Contains("the simulator has no guidance"), post::InputError);
 
   struct Overdrive {
-    post::GuidanceCommand operator()(const post::GuidanceInput&) const { return {.throttle = 1.5}; }
+    post::GuidanceCommand<> operator()(const post::GuidanceInput<>&) const { return {.throttle = 1.5}; }
   };
   CHECK_THROWS_WITH_AS(simulator().with_guidance(Overdrive{}).run(burn(1)),
                        doctest::Contains("commands a throttle of 1.5"), post::DomainError);
 
   struct Lost {
-    post::GuidanceCommand operator()(const post::GuidanceInput& in) const {
+    post::GuidanceCommand<> operator()(const post::GuidanceInput<>& in) const {
       return {.pitch = in.time > 10.0 ? std::nan("") : 0.0};
     }
   };
@@ -82,7 +82,7 @@ TEST_CASE("bad guidance set-ups and commands are clear errors") {
                        post::DomainError);
 
   auto both = burn(1);
-  both[0].acceleration_steering = post::AccelerationSteering{
+  both[0].acceleration_steering = post::AccelerationSteering<>{
       .unknowns = {post::SteeringUnknown::pitch}, .equations = {{.variable = "sensed_acceleration_z", .value = 0.0}}};
   CHECK_THROWS_WITH_AS(simulator().with_guidance(PitchOver{}).run(both), doctest::Contains("both the user guidance"),
                        post::InputError);

@@ -15,7 +15,7 @@ post::Planet<double> free_space() {
 }
 
 post::Simulator<post::NoAtmosphere<>> simulator() {
-  return {free_space(), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, 1.0e6, 0.5}};
+  return {free_space(), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5}};
 }
 
 /// Two engines: 1 MN at 300 s and 0.5 MN at 450 s, on 10 t of structure and 40 t of propellant.

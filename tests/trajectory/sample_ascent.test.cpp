@@ -20,12 +20,12 @@ double si(double english, Dimension d) {
   return post::to_si(english, d, UnitSystem::english);
 }
 
-const post::SimulationResult& flight() {
-  static const post::SimulationResult kFlight = sample_ascent::simulator().run(sample_ascent::phases());
+const post::SimulationResult<>& flight() {
+  static const post::SimulationResult<> kFlight = sample_ascent::simulator().run(sample_ascent::phases());
   return kFlight;
 }
 
-const post::TrajectorySample& at(double time) {
+const post::TrajectorySample<>& at(double time) {
   for (const auto& s : flight().samples)
     if (s.variables.time == time) return s;
   FAIL("no sample at t = " << time);
@@ -38,7 +38,7 @@ struct Printout {
   double altitude_ft, mach, dynamic_pressure_psf, thrust_lbf, sensed_fps2;
 };
 
-void check(const post::TrajectorySample& s, const Printout& p) {
+void check(const post::TrajectorySample<>& s, const Printout& p) {
   const auto& v = s.variables;
   const Eigen::Vector3d r = s.state.position.components() / 0.3048;
   const Eigen::Vector3d u = s.state.velocity.components() / 0.3048;

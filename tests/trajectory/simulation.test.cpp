@@ -36,7 +36,7 @@ post::PhaseInput<> burn(const std::string& variable, double value) {
 }
 
 post::Simulator<post::NoAtmosphere<>> simulator(post::Planet<double> planet = free_space(), double altitude = 1.0e6) {
-  return {std::move(planet), post::NoAtmosphere<>(), post::LaunchSite{0.3, 1.0, altitude, 0.5}};
+  return {std::move(planet), post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, altitude, 0.5}};
 }
 
 }  // namespace
@@ -258,7 +258,7 @@ TEST_CASE("the air-relative velocity includes the wind (seed eq. 4)") {
   auto planet = free_space();
   planet.rotation_rate = 7.29e-5;
   const post::Simulator<post::ExponentialAtmosphere<>, post::ZonalGravity<double>, post::GeographicWind<double>> windy(
-      planet, post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0), post::LaunchSite{0.3, 1.0, 1000.0, 0.5},
+      planet, post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0), post::LaunchSite<>{0.3, 1.0, 1000.0, 0.5},
       planet.gravity(), wind);
   auto phase = burn("time", 10.0);
   phase.pitch = post::SteeringPolynomial<>{-0.4, {0.0, 0.0, 0.0}};

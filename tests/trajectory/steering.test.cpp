@@ -44,7 +44,7 @@ post::Table<1> constant(double value) {
 
 TEST_CASE("feedback steering commands c1 + K_D (F - F_d) + K_R (Fdot - Fdot_d) within its limits") {
   const post::Simulator<post::NoAtmosphere<>> sim(flat_free_space(), post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                  post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   const post::Table<1> desired_altitude({0.0, 100.0}, {1.0e6, 1.01e6});
   const post::Table<1> desired_rate({0.0, 100.0}, {50.0, 150.0});
   const post::SteeringFeedback<> law{.nominal = post::Table<1>({0.0, 60.0}, {0.2, -0.1}),
@@ -74,7 +74,7 @@ TEST_CASE("feedback steering commands c1 + K_D (F - F_d) + K_R (Fdot - Fdot_d) w
 TEST_CASE("feedback on the altitude rate holds it at the desired value") {
   // d(hdot)/dt = (T/m) sin(theta) with theta = K_D (hdot - hdot_d): a stable first-order loop.
   const post::Simulator<post::NoAtmosphere<>> sim(flat_free_space(), post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                  post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   const post::SteeringFeedback<> law{.nominal = constant(0.0),
                                      .variable = "altitude_rate",
                                      .desired = constant(50.0),
@@ -87,7 +87,7 @@ TEST_CASE("feedback on the altitude rate holds it at the desired value") {
 
 TEST_CASE("unusable feedback laws are rejected") {
   const post::Simulator<post::NoAtmosphere<>> sim(flat_free_space(), post::NoAtmosphere<>(),
-                                                  post::LaunchSite{0.3, 1.0, 1.0e6, 0.5});
+                                                  post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
   post::SteeringFeedback<> law{.nominal = constant(0.0),
                                .variable = "altitude_rate",
                                .desired = constant(50.0),
@@ -112,13 +112,13 @@ TEST_CASE("coefficient terms in angle-like variables see them computed inside th
   // calls it) must equal the one that fills the dictionary, which computes every variable.
   const post::ExponentialAtmosphere<> air(1.225, 7000.0, 288.15);
   const post::Simulator<post::ExponentialAtmosphere<>> sim(flat_free_space(), air,
-                                                           post::LaunchSite{0.3, 1.0, 1.0e3, 0.5});
+                                                           post::LaunchSite<>{0.3, 1.0, 1.0e3, 0.5});
   post::Stage<> stage = test_stage();
-  stage.aerodynamics = post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0,
-                                                     {{post::Table<0>(0.5), {}, ""},
-                                                      {post::Table<0>(1.0), {}, "inertial_flight_path_angle"},
-                                                      {post::Table<0>(1.0), {}, "sideslip_angle"}},
-                                                     {});
+  stage.aerodynamics = post::CoefficientAerodynamics<>(post::CoefficientAxes::axial_normal, 1.0,
+                                                       {{post::Table<0>(0.5), {}, ""},
+                                                        {post::Table<0>(1.0), {}, "inertial_flight_path_angle"},
+                                                        {post::Table<0>(1.0), {}, "sideslip_angle"}},
+                                                       {});
   const post::PhaseInput<> climb{
       .name = "climb", .stage = stage, .pitch = post::SteeringPolynomial<>{-0.5, {}}, .end = {"time", 20.0}};
   const auto result = sim.run({climb});
@@ -126,7 +126,7 @@ TEST_CASE("coefficient terms in angle-like variables see them computed inside th
   const auto active = sim.first_phase(climb, pad);
   post::State3<> x = result.final.state;
   x.velocity += post::Vector3<post::Eci>(30.0, -20.0, 10.0);  // some sideslip
-  post::FlightVariables v;
+  post::FlightVariables<> v;
   const auto with_dictionary = sim.derivative(active, 20.0, x, &v);
   const auto without = sim.derivative(active, 20.0, x);
   CHECK(v.inertial_flight_path_angle > 0.5);

@@ -51,7 +51,7 @@ TEST_CASE("a ramjet's thrust is C_T q A and its flow sfc times thrust") {
 TEST_CASE("a run with a turbojet burns fuel at sfc times thrust in the air it flies through") {
   // Holddown on the pad at sea level: the engine sees 101 325 Pa, 288.15 K, Mach 0.
   const post::Simulator<post::UsStandard1962<>> sim(post::planets::fisher_1960(), post::UsStandard1962<>(),
-                                                    post::LaunchSite{0.5, 0.0, 0.0, 0.0});
+                                                    post::LaunchSite<>{0.5, 0.0, 0.0, 0.0});
   const post::Stage<> aircraft{2.0e4, 5.0e3, {turbojet()}, std::nullopt};
   const auto result = sim.run({{.name = "run-up",
                                 .stage = aircraft,

@@ -10,8 +10,8 @@
 
 namespace {
 
-post::FlightVariables flight(double alpha, double mach, double q) {
-  post::FlightVariables v{};
+post::FlightVariables<> flight(double alpha, double mach, double q) {
+  post::FlightVariables<> v{};
   v.angle_of_attack = alpha;
   v.mach = mach;
   v.dynamic_pressure = q;
@@ -26,9 +26,9 @@ TEST_CASE("axial and normal coefficients are sums of table terms with mnemonic m
   const post::Table<1> ca0({0.0, 2.0}, {0.3, 0.5});
   const post::Table<1> ca_alpha({0.0, 2.0}, {0.1, 0.3});
   const post::Table<1> cn_alpha({0.0, 2.0}, {2.0, 3.0});
-  const post::CoefficientAerodynamics aero(post::CoefficientAxes::axial_normal, 10.0,
-                                           {{ca0, {"MACH"}, ""}, {ca_alpha, {"mach"}, "ALPHA"}},
-                                           {{cn_alpha, {"mach"}, "angle_of_attack"}}, {{post::Table<0>(0.01), {}, ""}});
+  const post::CoefficientAerodynamics<> aero(
+      post::CoefficientAxes::axial_normal, 10.0, {{ca0, {"MACH"}, ""}, {ca_alpha, {"mach"}, "ALPHA"}},
+      {{cn_alpha, {"mach"}, "angle_of_attack"}}, {{post::Table<0>(0.01), {}, ""}});
   const double alpha = 0.1, mach = 1.0, q = 5000.0;
   const auto f = aero.force(flight(alpha, mach, q));
   const double ca = 0.4 + 0.2 * alpha, cn = 2.5 * alpha;
@@ -41,9 +41,9 @@ TEST_CASE("lift/drag coefficient terms equal the lift/drag table model, and fly 
   const auto stage = sample_ascent::first_stage();
   const auto& tables = std::get<post::LiftDragAerodynamics<>>(*stage.aerodynamics);
   // The same C_D(alpha, M) and C_L(alpha, M) as coefficient terms.
-  const post::CoefficientAerodynamics terms(post::CoefficientAxes::lift_drag, tables.reference_area(),
-                                            {{tables.drag(), {"angle_of_attack", "mach"}, ""}},
-                                            {{tables.lift(), {"angle_of_attack", "mach"}, ""}});
+  const post::CoefficientAerodynamics<> terms(post::CoefficientAxes::lift_drag, tables.reference_area(),
+                                              {{tables.drag(), {"angle_of_attack", "mach"}, ""}},
+                                              {{tables.lift(), {"angle_of_attack", "mach"}, ""}});
   for (const double alpha : {-0.2, 0.0, 0.05, 0.3}) {
     for (const double mach : {0.3, 1.1, 4.0}) {
       const auto a = tables.force(2.0e4, alpha, mach);
@@ -61,13 +61,13 @@ TEST_CASE("lift/drag coefficient terms equal the lift/drag table model, and fly 
 
 TEST_CASE("coefficient terms that cannot be evaluated are refused") {
   const post::Table<1> t({0.0, 1.0}, {0.0, 1.0});
-  CHECK_THROWS_WITH_AS(post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0, {{t, {}, ""}}, {}),
+  CHECK_THROWS_WITH_AS(post::CoefficientAerodynamics<>(post::CoefficientAxes::axial_normal, 1.0, {{t, {}, ""}}, {}),
                        doctest::Contains("names 0 arguments for a 1-D table"), post::InputError);
   CHECK_THROWS_WITH_AS(
-      post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0, {{t, {"throttle"}, ""}}, {}),
+      post::CoefficientAerodynamics<>(post::CoefficientAxes::axial_normal, 1.0, {{t, {"throttle"}, ""}}, {}),
       doctest::Contains("computed from the forces"), post::InputError);
   CHECK_THROWS_WITH_AS(
-      post::CoefficientAerodynamics(post::CoefficientAxes::axial_normal, 1.0, {{t, {"MACHH"}, ""}}, {}),
+      post::CoefficientAerodynamics<>(post::CoefficientAxes::axial_normal, 1.0, {{t, {"MACHH"}, ""}}, {}),
       doctest::Contains("unknown variable 'MACHH'"), post::InputError);
-  CHECK_THROWS_AS(post::CoefficientAerodynamics(post::CoefficientAxes::lift_drag, -2.0, {}, {}), post::InputError);
+  CHECK_THROWS_AS(post::CoefficientAerodynamics<>(post::CoefficientAxes::lift_drag, -2.0, {}, {}), post::InputError);
 }

@@ -10,15 +10,15 @@
 
 TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in order") {
   namespace hana = boost::hana;
-  constexpr auto kBefore = hana::keys(post::VariablesBeforeAttitude{});
-  constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude{});
+  constexpr auto kBefore = hana::keys(post::VariablesBeforeAttitude<>{});
+  constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude<>{});
   static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value ==
-                post::kFlightVariableInfo.size());
+                post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
   const auto check = [&](auto key, bool before_attitude) {
     CAPTURE(i);
-    CHECK(std::string(hana::to<const char*>(key)) == post::kFlightVariableInfo[i].name);
-    CHECK(post::kFlightVariableInfo[i].before_attitude == before_attitude);
+    CHECK(std::string(hana::to<const char*>(key)) == post::kFlightVariableInfo<>[i].name);
+    CHECK(post::kFlightVariableInfo<>[i].before_attitude == before_attitude);
     ++i;
   };
   hana::for_each(kBefore, [&](auto key) { check(key, true); });
@@ -26,10 +26,10 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {
-  CHECK(post::find_flight_variable("ALTITO").field == &post::FlightVariables::altitude);
-  CHECK(post::find_flight_variable("altitude").field == &post::FlightVariables::altitude);
-  CHECK(post::find_flight_variable("TDURP").field == &post::FlightVariables::time_since_event);
-  CHECK(post::find_flight_variable("WPROP").field == &post::FlightVariables::propellant_mass);
+  CHECK(post::find_flight_variable("ALTITO").field == &post::FlightVariables<>::altitude);
+  CHECK(post::find_flight_variable("altitude").field == &post::FlightVariables<>::altitude);
+  CHECK(post::find_flight_variable("TDURP").field == &post::FlightVariables<>::time_since_event);
+  CHECK(post::find_flight_variable("WPROP").field == &post::FlightVariables<>::propellant_mass);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("unknown variable 'ALTITUD'"),
                        post::InputError);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("use one of: time, "),

@@ -8,7 +8,9 @@
 #include <concepts>
 #include <optional>
 
+#include "post/core/scalar.hpp"
 #include "post/dynamics/state3.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
@@ -16,36 +18,41 @@ namespace post {
 /// \brief What guidance receives at an evaluation: the phase's guidance mode (POST's guidance
 /// option number, nonzero), the time (s), the state (ECI, SI), and the dictionary's variables
 /// known before the attitude (the after-attitude fields are not computed yet).
+template <Scalar T>
 struct GuidanceInput {
   int mode = 0;
-  double time = 0.0;
-  const State3<double>& state;
-  const FlightVariables& variables;
+  T time{};
+  const State3<T>& state;
+  const FlightVariables<T>& variables;
 };
 
 /// \brief Guidance's commands. Each one given replaces its channel's steering law for this
 /// evaluation: the roll, yaw and pitch angles of the phase's `AttitudeAngles` (rad), and the
 /// throttle in [0, 1] (which replaces full throttle within the acceleration limit).
+template <Scalar T>
 struct GuidanceCommand {
-  std::optional<double> roll;
-  std::optional<double> yaw;
-  std::optional<double> pitch;
-  std::optional<double> throttle;
+  std::optional<T> roll;
+  std::optional<T> yaw;
+  std::optional<T> pitch;
+  std::optional<T> throttle;
 };
 
 /// \brief A guidance law: a const call from `GuidanceInput` to `GuidanceCommand`. It must be a
 /// function of its input only (no memory between calls): the integrators evaluate the equations
 /// at trial points, and the optimizer's perturbed runs restart from phase starts, which stay
 /// exact only so. Guidance with internal states integrates them with the state (6DOF).
-template <class G>
-concept GuidanceLaw = std::copy_constructible<G> && requires(const G& guidance, const GuidanceInput& input) {
-  { guidance(input) } -> std::same_as<GuidanceCommand>;
+template <class G, class T = double>
+concept GuidanceLaw = std::copy_constructible<G> && requires(const G& guidance, const GuidanceInput<T>& input) {
+  { guidance(input) } -> std::same_as<GuidanceCommand<T>>;
 };
 
 /// \brief No guidance (the default): the steering laws steer. A phase that turns guidance on in
 /// a simulator without one is an input error.
 struct NoGuidance {
-  GuidanceCommand operator()(const GuidanceInput&) const { return {}; }
+  template <Scalar T>
+  GuidanceCommand<T> operator()(const GuidanceInput<T>&) const {
+    return {};
+  }
 };
 
 }  // namespace post

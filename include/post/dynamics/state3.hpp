@@ -17,6 +17,8 @@ namespace post {
 /// operations an explicit integrator needs (the same layout serves as its derivative).
 template <Scalar T>
 struct State3 {
+  using scalar = T;
+
   Vector3<Eci, T> position;
   Vector3<Eci, T> velocity;
   T mass{};

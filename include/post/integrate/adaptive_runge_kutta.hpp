@@ -11,6 +11,7 @@
 #include <string>
 
 #include "post/core/error.hpp"
+#include "post/core/scalar.hpp"
 #include "post/integrate/error_norm.hpp"
 #include "post/integrate/explicit_runge_kutta.hpp"
 #include "post/integrate/session.hpp"
@@ -28,35 +29,35 @@ concept DenseOutputMethod = RungeKuttaMethod<M> && requires {
 /// \brief An accepted step as an observer sees it: its ends, the stages, the derivative `f1` at
 /// the end and, for methods with a continuous extension, the state anywhere inside it (the extra
 /// stages some need are evaluated on the first call, and counted).
-template <RungeKuttaMethod M, class State, class Rhs>
+template <RungeKuttaMethod M, class Time, class State, class Rhs>
 class AcceptedStep {
  public:
-  AcceptedStep(double start, double end, const State& x_start, const State& x_end,
+  AcceptedStep(const Time& start, const Time& end, const State& x_start, const State& x_end,
                const std::array<State, M::tableau.stages>& stages, const State& f_end, const Rhs& f,
                IntegrationStats& stats)
       : t0(start), t1(end), x0(x_start), x1(x_end), k(stages), f1(f_end), f_(f), stats_(stats) {
     extra_.fill(x_start);  // placeholders until the extra stages are evaluated
   }
 
-  double t0;
-  double t1;
+  Time t0;
+  Time t1;
   const State& x0;
   const State& x1;
   const std::array<State, M::tableau.stages>& k;
   const State& f1;
 
   /// \brief The state at `t` in [t0, t1] from the method's dense output.
-  State at(double t) const requires DenseOutputMethod<M> {
-    const double h = t1 - t0;
+  State at(const Time& t) const requires DenseOutputMethod<M> {
+    const Time h = t1 - t0;
     if constexpr (M::dense_stages > 0) {
       if (!have_extra_) {
         extra_ = M::dense_extra_stages(f_, t0, h, x0, k, f1);
         have_extra_ = true;
         stats_.evaluations += M::dense_stages;
       }
-      return M::interpolate((t - t0) / h, h, x0, x1, k, f1, extra_);
+      return M::interpolate(Time((t - t0) / h), h, x0, x1, k, f1, extra_);
     } else {
-      return M::interpolate((t - t0) / h, h, x0, x1, k, f1, std::array<State, 0>{});
+      return M::interpolate(Time((t - t0) / h), h, x0, x1, k, f1, std::array<State, 0>{});
     }
   }
 
@@ -80,7 +81,8 @@ class AcceptedStep {
 /// 1 by the step-size controller `h_new = h fac` with `fac = safety err^(-1/q + 0.75 beta)
 /// err_previous^beta` within [min_factor, max_factor] (q the lower order plus one); a rejected
 /// step is retried shorter and the step after a rejection does not grow. Either direction of
-/// time works.
+/// time works. The time is the scalar type the session begins with (double, long double, ...);
+/// the error estimates and the controller's factors are doubles.
 template <RungeKuttaMethod M>
 requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
  public:
@@ -92,44 +94,45 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
   /// \brief Where an integration is: the current point and its derivative, the last accepted
   /// step (for its dense output) and what the controller carries to the next step. `Key` is the
   /// type of the piece function's value.
-  template <class State, class Key>
+  template <class Time, class State, class Key>
   struct Session {
-    double t = 0.0;  ///< the current time, the end of the last step
-    State x;         ///< the state there
-    State f;         ///< dx/dt there: the first stage of the next step
-    double t_previous = 0.0;
+    Time t{};  ///< the current time, the end of the last step
+    State x;   ///< the state there
+    State f;   ///< dx/dt there: the first stage of the next step
+    Time t_previous{};
     State x_previous;
     State f_end;                  ///< dx/dt at the end of the last step, in its piece (for the dense output)
     std::array<State, stages> k;  ///< the stages of the last step
-    double h = 0.0;               ///< the next step to try, signed
+    Time h{};                     ///< the next step to try, signed
     double previous_error = 1e-4;
     bool after_rejection = false;
     Key piece{};
     bool cutting = false;  ///< the attempt in hand ends just before a change of piece,
-    double beyond = 0.0;   ///< and this is the first time found in the next piece,
+    Time beyond{};         ///< and this is the first time found in the next piece,
     State across;          ///< with the dense output's state there;
-    double resume = 0.0;   ///< the step that found the change, to go on with after it
+    Time resume{};         ///< the step that found the change, to go on with after it
   };
 
   /// \brief A session at (t0, x0) heading for t1 (which sets the direction and bounds the first
   /// step), with the piece function `piece` when the right-hand side is piecewise smooth.
-  template <class Rhs, class State, class Piece = NoPieces>
-  auto begin(const Rhs& f, double t0, const State& x0, double t1, const Piece& piece = {}) {
-    Session<State, std::decay_t<decltype(piece(t0, x0))>> s;
+  template <class Rhs, class State, class Time, class Piece = NoPieces>
+  auto begin(const Rhs& f, const Time& t0, const State& x0, const Time& t1, const Piece& piece = {}) {
+    Session<Time, State, std::decay_t<decltype(piece(t0, x0))>> s;
     s.t = s.t_previous = t0;
     s.x = s.x_previous = s.across = x0;
     s.f = s.f_end = f(t0, x0);
     ++stats_.evaluations;
     const double direction = t1 >= t0 ? 1.0 : -1.0;
-    s.h = direction * (control_.initial_step > 0.0 ? control_.initial_step : initial_step(f, t0, x0, s.f, t1));
+    s.h = Time(direction * (control_.initial_step > 0.0 ? control_.initial_step : initial_step(f, t0, x0, s.f, t1)));
     s.piece = piece(t0, x0);
     return s;
   }
 
   /// \brief Advances `s` by one accepted step toward `t_limit`, never past it: a step that would
   /// reach it (or come within 1 % of it) lands on it exactly. Returns true when it did.
-  template <class Rhs, class State, class Key, class Piece = NoPieces>
-  bool advance(const Rhs& f, Session<State, Key>& s, double t_limit, const Piece& piece = {}) {
+  template <class Rhs, class Time, class State, class Key, class Piece = NoPieces>
+  bool advance(const Rhs& f, Session<Time, State, Key>& s, const Time& t_limit, const Piece& piece = {}) {
+    using std::abs;
     constexpr bool tracks_pieces = !std::same_as<Piece, NoPieces>;
     static_assert(!tracks_pieces || DenseOutputMethod<M>, "locating pieces needs the method's dense output");
     const double direction = t_limit >= s.t ? 1.0 : -1.0;
@@ -142,9 +145,9 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
       if (attempts >= control_.max_steps) {
         fail("made " + std::to_string(control_.max_steps) + " attempts at one step", s.t);
       }
-      double h = direction * std::min(std::abs(s.h), control_.max_step);
+      Time h = Time(direction) * std::min(Time(abs(s.h)), Time(control_.max_step));
       bool last = false;
-      if (!s.cutting && direction * (s.t + 1.01 * h - t_limit) >= 0.0) {
+      if (!s.cutting && Time(direction) * (s.t + Time(1.01) * h - t_limit) >= Time(0)) {
         h = t_limit - s.t;
         last = true;
       }
@@ -154,12 +157,12 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
       runge_kutta_stages<M>(f, s.t, s.x, h, k);
       stats_.evaluations += stages - 1;
       const State x1 = runge_kutta_solution<M>(s.x, h, k);
-      const double t_next = last ? t_limit : s.t + h;
+      const Time t_next = last ? t_limit : Time(s.t + h);
       if constexpr (tracks_pieces) {
         // A step that leaves the piece is cut where its dense output leaves it, and tried again.
         if (!(piece(t_next, x1) == s.piece)) {
           const State f_end = end_derivative(f, t_next, x1, k);
-          const AcceptedStep<M, State, Rhs> attempt(s.t, t_next, s.x, x1, k, f_end, f, stats_);
+          const AcceptedStep<M, Time, State, Rhs> attempt(s.t, t_next, s.x, x1, k, f_end, f, stats_);
           const auto [inside, outside] = change_of_piece(attempt, piece, s.piece);
           if (inside != s.t) {
             if (!s.cutting) s.resume = h;
@@ -176,7 +179,7 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
       const double grow = std::pow(error, exponent);
       if (!(error <= 1.0)) {
         ++stats_.rejected;
-        s.h = h / std::min(1.0 / min_factor, grow / control_.safety);
+        s.h = h / Time(std::min(1.0 / min_factor, grow / control_.safety));
         s.after_rejection = true;
         s.cutting = false;
         continue;
@@ -185,8 +188,8 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
       const double factor =
           std::clamp(grow / std::pow(s.previous_error, beta) / control_.safety, 1.0 / max_factor, 1.0 / min_factor);
       s.previous_error = std::max(error, 1e-4);
-      double h_next = h / factor;
-      if (s.after_rejection) h_next = direction * std::min(std::abs(h_next), std::abs(h));
+      Time h_next = h / Time(factor);
+      if (s.after_rejection) h_next = Time(direction) * std::min(Time(abs(h_next)), Time(abs(h)));
       s.after_rejection = false;
       s.f_end = end_derivative(f, t_next, x1, k);
       State f_next = s.f_end;
@@ -213,14 +216,14 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
   }
 
   /// \brief The last accepted step of `s`, with its dense output; valid until `s` advances.
-  template <class Rhs, class State, class Key>
-  AcceptedStep<M, State, Rhs> last_step(const Rhs& f, const Session<State, Key>& s) {
-    return AcceptedStep<M, State, Rhs>(s.t_previous, s.t, s.x_previous, s.x, s.k, s.f_end, f, stats_);
+  template <class Rhs, class Time, class State, class Key>
+  AcceptedStep<M, Time, State, Rhs> last_step(const Rhs& f, const Session<Time, State, Key>& s) {
+    return AcceptedStep<M, Time, State, Rhs>(s.t_previous, s.t, s.x_previous, s.x, s.k, s.f_end, f, stats_);
   }
 
   /// \brief x(t1) from x(t0) = x0, calling `observe(step)` with each `AcceptedStep`.
-  template <class Rhs, class State, class Observer>
-  State integrate(const Rhs& f, double t0, const State& x0, double t1, Observer&& observe) {
+  template <class Rhs, class State, class Time, class Observer>
+  State integrate(const Rhs& f, const Time& t0, const State& x0, const Time& t1, Observer&& observe) {
     return integrate(f, t0, x0, t1, observe, NoPieces{});
   }
 
@@ -228,15 +231,16 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
   /// equality-comparable value, e.g. the intervals of its tables): where a step ends in another
   /// piece, the change is located on the dense output by bisection and the step is cut to end
   /// there, so no step straddles a kink or jump and the method keeps its order.
-  template <class Rhs, class State, class Observer, class Piece>
-  State integrate(const Rhs& f, double t0, const State& x0, double t1, Observer&& observe, const Piece& piece) {
+  template <class Rhs, class State, class Time, class Observer, class Piece>
+  State integrate(const Rhs& f, const Time& t0, const State& x0, const Time& t1, Observer&& observe,
+                  const Piece& piece) {
     stats_ = {};
     return integrate_by_session(*this, control_, f, t0, x0, t1, observe, piece);
   }
 
   /// \brief x(t1) from x(t0) = x0.
-  template <class Rhs, class State>
-  State integrate(const Rhs& f, double t0, const State& x0, double t1) {
+  template <class Rhs, class State, class Time>
+  State integrate(const Rhs& f, const Time& t0, const State& x0, const Time& t1) {
     return integrate(f, t0, x0, t1, [](const auto&) {});
   }
 
@@ -246,8 +250,8 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
  private:
   /// The derivative at the end (t1, x1) of a step: its last stage for a first-same-as-last method,
   /// else an evaluation (counted).
-  template <class Rhs, class State>
-  State end_derivative(const Rhs& f, double t1, const State& x1, const std::array<State, stages>& k) {
+  template <class Rhs, class State, class Time>
+  State end_derivative(const Rhs& f, const Time& t1, const State& x1, const std::array<State, stages>& k) {
     if constexpr (M::tableau.first_same_as_last) {
       return k[stages - 1];
     } else {
@@ -279,9 +283,9 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
     }
   }
 
-  template <class State>
-  static double error_of(double h, const std::array<State, stages>& k, const State& x0, const State& x1, double atol,
-                         double rtol) {
+  template <class State, class Time>
+  static double error_of(const Time& h, const std::array<State, stages>& k, const State& x0, const State& x1,
+                         double atol, double rtol) {
     if constexpr (requires { M::error_estimate(h, k, x0, x1, atol, rtol); }) {
       return M::error_estimate(h, k, x0, x1, atol, rtol);
     } else {
@@ -291,16 +295,16 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
 
   /// Hairer's HINIT: a first step from the sizes of x0, f0 and an estimate of the second
   /// derivative, so that the first error is about the tolerance.
-  template <class Rhs, class State>
-  double initial_step(const Rhs& f, double t0, const State& x0, const State& f0, double t1) {
+  template <class Rhs, class State, class Time>
+  double initial_step(const Rhs& f, const Time& t0, const State& x0, const State& f0, const Time& t1) {
     const double atol = control_.absolute_tolerance, rtol = control_.relative_tolerance;
     const double size_f = error_norm(f0, x0, x0, atol, rtol);
     const double size_x = error_norm(x0, x0, x0, atol, rtol);
     double h = (size_f <= 1e-10 || size_x <= 1e-10) ? 1e-6 : 0.01 * size_x / size_f;
-    h = std::min({h, control_.max_step, std::abs(t1 - t0)});
+    h = std::min({h, control_.max_step, std::abs(to_double(Time(t1 - t0)))});
     const double direction = t1 > t0 ? 1.0 : -1.0;
-    const State x1 = x0 + f0 * (direction * h);
-    const State f1 = f(t0 + direction * h, x1);
+    const State x1 = x0 + f0 * Time(direction * h);
+    const State f1 = f(Time(t0 + Time(direction * h)), x1);
     ++stats_.evaluations;
     const double second = error_norm(State(f1 - f0), x0, x0, atol, rtol) / h;
     const double size = std::max(second, size_f);
@@ -309,8 +313,9 @@ requires(M::tableau.embedded_order > 0) class AdaptiveRungeKutta {
     return std::min({100.0 * h, h1, control_.max_step});
   }
 
-  [[noreturn]] static void fail(const std::string& problem, double t) {
-    throw_integration_failure("the adaptive integration", problem, t);
+  template <class Time>
+  [[noreturn]] static void fail(const std::string& problem, const Time& t) {
+    throw_integration_failure("the adaptive integration", problem, to_double(t));
   }
 
   StepControl control_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "post/core/scalar.hpp"
 #include "post/integrate/butcher_tableau.hpp"
 #include "post/integrate/error_norm.hpp"
 #include "post/integrate/explicit_runge_kutta.hpp"
@@ -73,9 +74,9 @@ struct Dop853 {
 
   /// \brief The combined error of dop853.f: with e5 and e3 the scaled RMS norms of the fifth- and
   /// third-order differences, `|h| e5^2 / sqrt(e5^2 + 0.01 e3^2)`.
-  template <class State>
-  static double error_estimate(double h, const std::array<State, 12>& k, const State& x0, const State& x1, double atol,
-                               double rtol) {
+  template <class State, class Time>
+  static double error_estimate(const Time& h, const std::array<State, 12>& k, const State& x0, const State& x1,
+                               double atol, double rtol) {
     const State fifth = runge_kutta_error<Dop853>(1.0, k);
     const State weighted = detail::weighted_sum<detail::Weights<Dop853>, 0, 12>(k);
     const State third =
@@ -84,7 +85,7 @@ struct Dop853 {
     const double e3 = error_norm(third, x0, x1, atol, rtol);
     double denominator = e5 * e5 + 0.01 * e3 * e3;
     if (!(denominator > 0.0)) denominator = 1.0;
-    return std::abs(h) * e5 * e5 / std::sqrt(denominator);
+    return std::abs(to_double(h)) * e5 * e5 / std::sqrt(denominator);
   }
 
   /// Stages 14 to 16 of the dense output, after k1..k12 and k13 = f(t0 + h, x1).
@@ -128,8 +129,8 @@ struct Dop853 {
   }};
 
   /// \brief k14, k15, k16 of the step from (t0, x0) with stages `k` and end derivative `f1`.
-  template <class Rhs, class State>
-  static std::array<State, 3> dense_extra_stages(const Rhs& f, double t0, double h, const State& x0,
+  template <class Rhs, class State, class Time>
+  static std::array<State, 3> dense_extra_stages(const Rhs& f, const Time& t0, const Time& h, const State& x0,
                                                  const std::array<State, 12>& k, const State& f1) {
     std::array<State, 3> extra;
     for (std::size_t s = 0; s < 3; ++s) {
@@ -138,7 +139,7 @@ struct Dop853 {
         if (dense_a[s][j] != 0.0) sum = sum + k[j] * dense_a[s][j];
       for (std::size_t j = 0; j < s; ++j)
         sum = sum + extra[j] * dense_a[s][13 + j];
-      extra[s] = f(t0 + dense_c[s] * h, State(x0 + sum * h));
+      extra[s] = f(Time(t0 + Time(dense_c[s]) * h), State(x0 + sum * h));
     }
     return extra;
   }
@@ -146,9 +147,9 @@ struct Dop853 {
   /// \brief x(t0 + theta h) (dop853.f CONTD8): with r2 = x1 - x0, r3 = h k1 - r2,
   /// r4 = r2 - h k13 - r3 and r5..r8 = h sum_j d(4..7, j) k_j,
   /// `x0 + theta (r2 + (1 - theta) (r3 + theta (r4 + (1 - theta) (r5 + theta (r6 + (1 - theta) (r7 + theta r8))))))`.
-  template <class State>
-  static State interpolate(double theta, double h, const State& x0, const State& x1, const std::array<State, 12>& k,
-                           const State& f1, const std::array<State, 3>& extra) {
+  template <class State, class Time>
+  static State interpolate(const Time& theta, const Time& h, const State& x0, const State& x1,
+                           const std::array<State, 12>& k, const State& f1, const std::array<State, 3>& extra) {
     std::array<State, 4> r;
     for (std::size_t row = 0; row < 4; ++row) {
       State sum = f1 * dense_d[row][12] + extra[0] * dense_d[row][13] + extra[1] * dense_d[row][14] +
@@ -157,7 +158,7 @@ struct Dop853 {
         if (dense_d[row][j] != 0.0) sum = sum + k[j] * dense_d[row][j];
       r[row] = sum * h;
     }
-    const double s = theta, s1 = 1.0 - theta;
+    const Time s = theta, s1 = Time(1) - theta;
     const State r2 = x1 - x0;
     const State r3 = k[0] * h - r2;
     const State r4 = r2 - f1 * h - r3;

@@ -37,9 +37,9 @@ struct DormandPrince54 {
   /// `r3 = h k1 - r2`, `r4 = r2 - h k7 - r3`, `r5 = h sum d_i k_i` (Hairer's CONTD5).
   static constexpr std::size_t dense_stages = 0;
 
-  template <class State>
-  static State interpolate(double theta, double h, const State& x0, const State& x1, const std::array<State, 7>& k,
-                           const State&, const std::array<State, 0>&) {
+  template <class State, class Time>
+  static State interpolate(const Time& theta, const Time& h, const State& x0, const State& x1,
+                           const std::array<State, 7>& k, const State&, const std::array<State, 0>&) {
     constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                      d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                      d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
@@ -47,7 +47,8 @@ struct DormandPrince54 {
     const State r3 = k[0] * h - r2;
     const State r4 = r2 - k[6] * h - r3;
     const State r5 = (k[0] * d1 + k[2] * d3 + k[3] * d4 + k[4] * d5 + k[5] * d6 + k[6] * d7) * h;
-    return x0 + (r2 + (r3 + (r4 + r5 * (1.0 - theta)) * theta) * (1.0 - theta)) * theta;
+    const Time rest = Time(1) - theta;
+    return x0 + (r2 + (r3 + (r4 + r5 * rest) * theta) * rest) * theta;
   }
 };
 

@@ -61,26 +61,26 @@ State weighted_sum(const std::array<State, N>& k) {
 }  // namespace detail
 
 /// \brief The stage derivatives `k_i = f(t + c_i h, x + h sum_j a_ij k_j)` for i >= 1, with
-/// `k[0] = f(t, x)` already set.
-template <RungeKuttaMethod M, class Rhs, class State, std::size_t S = M::tableau.stages>
-void runge_kutta_stages(const Rhs& f, double t, const State& x, double h, std::array<State, S>& k) {
+/// `k[0] = f(t, x)` already set; the time `Time` is the scalar of the state (double by default).
+template <RungeKuttaMethod M, class Rhs, class State, class Time, std::size_t S = M::tableau.stages>
+void runge_kutta_stages(const Rhs& f, const Time& t, const State& x, const Time& h, std::array<State, S>& k) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((k[I + 1] =
-          f(t + M::tableau.c[I + 1] * h, State(x + detail::weighted_sum<detail::RowOfA<M, I + 1>, 0, I + 1>(k) * h))),
+    ((k[I + 1] = f(Time(t + Time(M::tableau.c[I + 1]) * h),
+                   State(x + detail::weighted_sum<detail::RowOfA<M, I + 1>, 0, I + 1>(k) * h))),
      ...);
   }
   (std::make_index_sequence<S - 1>{});
 }
 
 /// \brief `x + h sum_i b_i k_i`.
-template <RungeKuttaMethod M, class State, std::size_t S = M::tableau.stages>
-State runge_kutta_solution(const State& x, double h, const std::array<State, S>& k) {
+template <RungeKuttaMethod M, class State, class Time, std::size_t S = M::tableau.stages>
+State runge_kutta_solution(const State& x, const Time& h, const std::array<State, S>& k) {
   return x + detail::weighted_sum<detail::Weights<M>, 0, S>(k) * h;
 }
 
 /// \brief `h sum_i e_i k_i`, the difference between the solution and the embedded one.
-template <RungeKuttaMethod M, class State, std::size_t S = M::tableau.stages>
-State runge_kutta_error(double h, const std::array<State, S>& k) {
+template <RungeKuttaMethod M, class State, class Time, std::size_t S = M::tableau.stages>
+State runge_kutta_error(const Time& h, const std::array<State, S>& k) {
   return detail::weighted_sum<detail::ErrorWeights<M>, 0, S>(k) * h;
 }
 
@@ -92,8 +92,8 @@ struct FixedStep {
   static constexpr int order = M::tableau.order;
   static constexpr std::size_t evaluations_per_step = M::tableau.stages;
 
-  template <class Rhs, class State>
-  State step(const Rhs& f, double t, const State& x, double h) const {
+  template <class Rhs, class State, class Time>
+  State step(const Rhs& f, const Time& t, const State& x, const Time& h) const {
     std::array<State, M::tableau.stages> k;
     k[0] = f(t, x);
     runge_kutta_stages<M>(f, t, x, h, k);

@@ -43,12 +43,12 @@ struct Fehlberg78 {
   static constexpr std::size_t dense_stages = 0;
 
   /// \brief The cubic Hermite interpolant at t0 + theta h of (x0, k1) and (x1, f1).
-  template <class State>
-  static State interpolate(double theta, double h, const State& x0, const State& x1, const std::array<State, 13>& k,
-                           const State& f1, const std::array<State, 0>&) {
-    const double s = theta, s2 = s * s, s3 = s2 * s;
-    return x0 * (2.0 * s3 - 3.0 * s2 + 1.0) + k[0] * (h * (s3 - 2.0 * s2 + s)) + x1 * (3.0 * s2 - 2.0 * s3) +
-           f1 * (h * (s3 - s2));
+  template <class State, class Time>
+  static State interpolate(const Time& theta, const Time& h, const State& x0, const State& x1,
+                           const std::array<State, 13>& k, const State& f1, const std::array<State, 0>&) {
+    const Time s = theta, s2 = s * s, s3 = s2 * s;
+    return x0 * Time(Time(2) * s3 - Time(3) * s2 + Time(1)) + k[0] * Time(h * (s3 - Time(2) * s2 + s)) +
+           x1 * Time(Time(3) * s2 - Time(2) * s3) + f1 * Time(h * (s3 - s2));
   }
 };
 

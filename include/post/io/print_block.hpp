@@ -34,17 +34,19 @@ struct PrintBlock {
 namespace detail {
 
 /// The dictionary entries of `names`, resolved once.
-inline std::vector<const FlightVariableInfo*> resolve(const std::vector<std::string>& names) {
+template <Scalar T>
+std::vector<const FlightVariableInfo<T>*> resolve(const std::vector<std::string>& names) {
   if (names.empty()) throw InputError("the print block names no variables", "list the variables to print");
-  std::vector<const FlightVariableInfo*> entries;
+  std::vector<const FlightVariableInfo<T>*> entries;
   entries.reserve(names.size());
   for (const auto& name : names)
-    entries.push_back(&find_flight_variable(name));
+    entries.push_back(&find_flight_variable<T>(name));
   return entries;
 }
 
-inline double in_units(const FlightVariables& v, const FlightVariableInfo& entry, const PrintBlock& block) {
-  return from_si(v.*entry.field, entry.dimension, block.units, block.constants);
+template <Scalar T>
+double in_units(const FlightVariables<T>& v, const FlightVariableInfo<T>& entry, const PrintBlock& block) {
+  return from_si(to_double(v.*entry.field), entry.dimension, block.units, block.constants);
 }
 
 }  // namespace detail
@@ -54,12 +56,13 @@ inline double in_units(const FlightVariables& v, const FlightVariableInfo& entry
 /// integration is not interrupted to print),
 /// two rows per event (`-`: the data of the phase that ends, `+`: of the one that starts), and the
 /// final state.
-inline void write_print_block(std::ostream& out, const SimulationResult& result, const PrintBlock& block) {
+template <Scalar T, class State>
+void write_print_block(std::ostream& out, const SimulationResult<T, State>& result, const PrintBlock& block) {
   if (!(block.interval >= 0.0) || !std::isfinite(block.interval)) {
     throw InputError("the print interval " + std::to_string(block.interval) + " s is not usable",
                      "give a print interval >= 0 s (0 prints every sample)");
   }
-  const auto entries = detail::resolve(block.variables);
+  const auto entries = detail::resolve<T>(block.variables);
   const auto saved_flags = out.flags();
   const auto saved_precision = out.precision();
   std::vector<int> width;
@@ -73,14 +76,14 @@ inline void write_print_block(std::ostream& out, const SimulationResult& result,
   for (std::size_t i = 0; i < entries.size(); ++i)
     out << std::setw(width[i]) << unit_symbol(entries[i]->dimension, block.units);
   out << '\n';
-  const auto row = [&](std::string_view label, const FlightVariables& v) {
+  const auto row = [&](std::string_view label, const FlightVariables<T>& v) {
     out << std::setw(kLabel) << label << std::setprecision(10);
     for (std::size_t i = 0; i < entries.size(); ++i)
       out << std::setw(width[i]) << detail::in_units(v, *entries[i], block);
     out << '\n';
   };
   std::size_t next_event = 0;
-  const double first = result.samples.empty() ? 0.0 : result.samples.front().variables.time;
+  const double first = result.samples.empty() ? 0.0 : to_double(result.samples.front().variables.time);
   double printed_up_to = -std::numeric_limits<double>::infinity();  // the last print time passed
   for (std::size_t k = 0; k < result.samples.size(); ++k) {
     const auto& v = result.samples[k].variables;
@@ -92,8 +95,9 @@ inline void write_print_block(std::ostream& out, const SimulationResult& result,
       printed = true;
     }
     // The print times are first + n * interval; print the first sample at or after each.
+    const double time = to_double(v.time);
     const double due =
-        block.interval > 0.0 ? first + std::floor((v.time - first) / block.interval) * block.interval : v.time;
+        block.interval > 0.0 ? first + std::floor((time - first) / block.interval) * block.interval : time;
     if (k + 1 == result.samples.size()) {
       row("end", v);
     } else if (!printed && due > printed_up_to) {
@@ -106,8 +110,9 @@ inline void write_print_block(std::ostream& out, const SimulationResult& result,
 }
 
 /// \brief Writes a CSV profile of `variables` at every sample: a header `name [unit]`, then rows.
-inline void write_profile(std::ostream& out, const SimulationResult& result, const PrintBlock& block) {
-  const auto entries = detail::resolve(block.variables);
+template <Scalar T, class State>
+void write_profile(std::ostream& out, const SimulationResult<T, State>& result, const PrintBlock& block) {
+  const auto entries = detail::resolve<T>(block.variables);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     out << (i ? "," : "") << entries[i]->name << " [" << unit_symbol(entries[i]->dimension, block.units) << ']';
   }
@@ -123,11 +128,14 @@ inline void write_profile(std::ostream& out, const SimulationResult& result, con
 
 /// \brief Writes one line per phase: its name, start and end time (s), duration (s), and the
 /// mass at its start and end in `units`.
-inline void write_phase_summary(std::ostream& out, const SimulationResult& result,
-                                UnitSystem units = UnitSystem::english, const UnitConstants& constants = {}) {
+template <Scalar T, class State>
+void write_phase_summary(std::ostream& out, const SimulationResult<T, State>& result,
+                         UnitSystem units = UnitSystem::english, const UnitConstants& constants = {}) {
   const auto saved_flags = out.flags();
   const auto saved_precision = out.precision();
-  const auto mass = [&](double kg) { return from_si(kg * kStandardGravity, Dimension::weight, units, constants); };
+  const auto mass = [&](const T& kg) {
+    return from_si(to_double(kg) * kStandardGravity, Dimension::weight, units, constants);
+  };
   out << std::setw(8) << "phase" << std::setw(14) << "start, s" << std::setw(14) << "end, s" << std::setw(14)
       << "duration, s" << std::setw(20) << (units == UnitSystem::english ? "weight start, lb" : "weight start, N")
       << std::setw(20) << (units == UnitSystem::english ? "weight end, lb" : "weight end, N") << '\n';

@@ -26,9 +26,9 @@
 namespace post {
 
 /// \brief The input of one run: its phases, its search (no controls: the trajectory is only
-/// flown) and the simulation options.
+/// flown) and the simulation options (for simulators of the default model set).
 struct RunInput {
-  std::vector<PhaseInput<double>> phases;
+  std::vector<PhaseInput<>> phases;
   SearchFormulation search;
   SearchOptions search_options;
   SimulationOptions simulation_options;
@@ -58,7 +58,7 @@ struct RunRecord {
   std::string name;
   RunInput input;
   std::optional<SearchResult> search;
-  SimulationResult trajectory;
+  SimulationResult<> trajectory;
 };
 
 namespace detail {
@@ -131,7 +131,7 @@ std::vector<RunRecord> multiple_runs(const Simulator& simulator, RunInput base, 
 /// SI units.
 inline void write_run_summary(std::ostream& out, const std::vector<RunRecord>& records,
                               const std::vector<std::string>& variables) {
-  std::vector<double FlightVariables::*> fields;
+  std::vector<FlightVariable<double>> fields;
   for (const std::string& name : variables)
     fields.push_back(find_flight_variable(name).field);
   out << "run,status,iterations,trajectories,objective,p2";

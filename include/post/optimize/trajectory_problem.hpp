@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "post/core/error.hpp"
+#include "post/core/one_of.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/fwd.hpp"
 #include "post/optimize/nonlinear_program.hpp"
@@ -72,7 +74,7 @@ struct JettisonMass {
 /// A value of the start (`LaunchSite`: latitude, longitude, altitude, relative speed,
 /// flight-path angle or heading), which acts from the first phase.
 struct Start {
-  double LaunchSite::*field;
+  double LaunchSite<>::*field;
 };
 
 /// The y-value at `index` of a phase's steering table on `channel` (rad).
@@ -143,17 +145,21 @@ struct SearchFormulation {
   std::optional<Objective> objective;  ///< none: targeting
 };
 
-/// \brief The trajectory of `phases` flown by `simulator` (which must outlive the problem), as a
-/// function of the controls.
+/// \brief The trajectory of `phases` flown by `simulator` (a `PhaseEngine` in double; it must
+/// outlive the problem), as a function of the controls.
 template <class Simulator>
+requires std::same_as<typename Simulator::scalar, double>
 class TrajectoryProblem {
  public:
+  using Phase = typename Simulator::Phase;
+  using Result = typename Simulator::Result;
+
   struct Nominal {
     Evaluation evaluation;
-    SimulationResult result;
+    Result result;
   };
 
-  TrajectoryProblem(const Simulator& simulator, std::vector<PhaseInput<double>> phases, SearchFormulation formulation,
+  TrajectoryProblem(const Simulator& simulator, std::vector<Phase> phases, SearchFormulation formulation,
                     SimulationOptions options = {})
       : simulator_(simulator), phases_(std::move(phases)), formulation_(std::move(formulation)), options_(options) {
     if (formulation_.controls.empty()) throw InputError("the search has no controls", "give at least one control");
@@ -205,12 +211,12 @@ class TrajectoryProblem {
   const std::vector<ConstraintSpec>& constraints() const { return specs_; }
   /// The phase (index) where control `j` first acts: perturbed runs restart there.
   std::size_t entry_phase(std::size_t j) const { return entry_phase_[j]; }
-  const std::vector<PhaseInput<double>>& phases() const { return phases_; }
+  const std::vector<Phase>& phases() const { return phases_; }
   const Simulator& simulator() const { return simulator_; }
 
   /// The phases with the controls `u` (user units) applied, each to the phase it enters.
-  std::vector<PhaseInput<double>> apply(const Eigen::VectorXd& u) const {
-    std::vector<PhaseInput<double>> phases = phases_;
+  std::vector<Phase> apply(const Eigen::VectorXd& u) const {
+    std::vector<Phase> phases = phases_;
     for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
       const Control& c = formulation_.controls[j];
       const double value = u[static_cast<Eigen::Index>(j)] * c.unit;
@@ -220,7 +226,7 @@ class TrajectoryProblem {
   }
 
   Nominal evaluate(const Eigen::VectorXd& u) const {
-    SimulationResult result = fly(u, [&](const Simulator& s) { return s.run(apply(u), options_); });
+    Result result = fly(u, [&](const Simulator& s) { return s.run(apply(u), options_); });
     Evaluation evaluation = read(result);
     return {std::move(evaluation), std::move(result)};
   }
@@ -233,8 +239,8 @@ class TrajectoryProblem {
   }
 
   /// The start with the `control::Start` controls of `u` applied.
-  LaunchSite site(const Eigen::VectorXd& u) const {
-    LaunchSite site = simulator_.site();
+  LaunchSite<> site(const Eigen::VectorXd& u) const {
+    LaunchSite<> site = simulator_.site();
     for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
       const Control& c = formulation_.controls[j];
       if (const auto* start = std::get_if<control::Start>(&c.handle)) {
@@ -245,7 +251,7 @@ class TrajectoryProblem {
   }
 
   /// The objective and dependent variables of a flown trajectory.
-  Evaluation read(const SimulationResult& result) const {
+  Evaluation read(const Result& result) const {
     Evaluation e;
     e.dependent.resize(static_cast<Eigen::Index>(readers_.size()));
     for (std::size_t i = 0; i < readers_.size(); ++i)
@@ -257,7 +263,7 @@ class TrajectoryProblem {
  private:
   /// A dictionary variable at an event: the field and the phase whose start it is (or none: the end).
   struct Reader {
-    double FlightVariables::*field;
+    FlightVariable<double> field;
     std::optional<std::size_t> phase;
   };
 
@@ -266,7 +272,7 @@ class TrajectoryProblem {
             at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable))};
   }
 
-  double value(const SimulationResult& result, const Reader& r, const std::string& what) const {
+  double value(const Result& result, const Reader& r, const std::string& what) const {
     if (!result.termination.empty()) {
       throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
                         "bring the controls back into a range where the trajectory flies to its end");
@@ -298,7 +304,7 @@ class TrajectoryProblem {
 
   /// `flight(simulator)` on the simulator, or, when controls move the start, on a copy from there.
   template <class Flight>
-  SimulationResult fly(const Eigen::VectorXd& u, const Flight& flight) const {
+  Result fly(const Eigen::VectorXd& u, const Flight& flight) const {
     if (!moves_start_) return flight(simulator_);
     return flight(simulator_.with_site(site(u)));
   }
@@ -310,7 +316,7 @@ class TrajectoryProblem {
     return phase_index(handle.phase, "the control " + name);
   }
 
-  static std::optional<SteeringLaw<double>>& channel(PhaseInput<double>& phase, SteeringChannel which) {
+  static std::optional<typename Phase::Law>& channel(Phase& phase, SteeringChannel which) {
     switch (which) {
       case SteeringChannel::roll:
         return phase.roll;
@@ -323,9 +329,9 @@ class TrajectoryProblem {
   }
 
   template <class Law>
-  Law& law(PhaseInput<double>& phase, SteeringChannel which, const std::string& name, const char* kind) const {
+  Law& law(Phase& phase, SteeringChannel which, const std::string& name, const char* kind) const {
     auto& steering = channel(phase, which);
-    Law* found = steering ? std::get_if<Law>(&*steering) : nullptr;
+    Law* found = steering ? model_if<Law>(*steering) : nullptr;
     if (!found) {
       throw InputError("the control " + name + " sets a value of a " + kind + ", but phase '" + phase.name +
                            "' gives no such steering on that channel",
@@ -334,8 +340,7 @@ class TrajectoryProblem {
     return *found;
   }
 
-  void set(const control::SteeringCoefficient& h, const std::string& name, double value,
-           PhaseInput<double>& phase) const {
+  void set(const control::SteeringCoefficient& h, const std::string& name, double value, Phase& phase) const {
     auto& polynomial = law<SteeringPolynomial<double>>(phase, h.channel, name, "steering polynomial");
     if (h.power == 0) {
       polynomial.c0 = value;
@@ -347,11 +352,10 @@ class TrajectoryProblem {
           "give a power from 0 to 3");
     }
   }
-  void set(const control::SteeringTarget& h, const std::string& name, double value, PhaseInput<double>& phase) const {
+  void set(const control::SteeringTarget& h, const std::string& name, double value, Phase& phase) const {
     law<SteeringToEvent<double>>(phase, h.channel, name, "piecewise-linear steering").target = value;
   }
-  void set(const control::SteeringTableValue& h, const std::string& name, double value,
-           PhaseInput<double>& phase) const {
+  void set(const control::SteeringTableValue& h, const std::string& name, double value, Phase& phase) const {
     auto& table = law<SteeringTable<double>>(phase, h.channel, name, "steering table");
     if (h.index >= table.table.values().size()) {
       throw InputError("the control " + name + " sets value " + std::to_string(h.index) + " of a table of " +
@@ -360,45 +364,42 @@ class TrajectoryProblem {
     }
     table.table.set_value(h.index, value);
   }
-  void set(const control::EndValue&, const std::string&, double value, PhaseInput<double>& phase) const {
-    phase.end.value = value;
-  }
-  void set(const control::LaunchMass&, const std::string& name, double value, PhaseInput<double>& phase) const {
-    Stage<double>& stage = require_stage(phase, name);
+  void set(const control::EndValue&, const std::string&, double value, Phase& phase) const { phase.end.value = value; }
+  void set(const control::LaunchMass&, const std::string& name, double value, Phase& phase) const {
+    auto& stage = require_stage(phase, name);
     stage.structure_mass = value - stage.propellant_mass;
   }
-  void set(const control::StageStructure&, const std::string& name, double value, PhaseInput<double>& phase) const {
+  void set(const control::StageStructure&, const std::string& name, double value, Phase& phase) const {
     require_stage(phase, name).structure_mass = value;
   }
-  void set(const control::StagePropellant&, const std::string& name, double value, PhaseInput<double>& phase) const {
+  void set(const control::StagePropellant&, const std::string& name, double value, Phase& phase) const {
     require_stage(phase, name).propellant_mass = value;
   }
-  void set(const control::Start&, const std::string&, double, PhaseInput<double>&) const {}
-  void set(const control::JettisonMass&, const std::string&, double value, PhaseInput<double>& phase) const {
+  void set(const control::Start&, const std::string&, double, Phase&) const {}
+  void set(const control::JettisonMass&, const std::string&, double value, Phase& phase) const {
     phase.jettison_mass = value;
   }
 
-  void set(const control::AerodynamicMultiplier& h, const std::string& name, double value,
-           PhaseInput<double>& phase) const {
-    Stage<double>& stage = require_stage(phase, name);
+  void set(const control::AerodynamicMultiplier& h, const std::string& name, double value, Phase& phase) const {
+    auto& stage = require_stage(phase, name);
     if (!stage.aerodynamics) {
       throw InputError("the control " + name + " sets an aerodynamic multiplier, but the stage phase '" + phase.name +
                            "' gives has no aerodynamics",
                        "point it at a phase whose stage has aerodynamic tables");
     }
-    if (auto* tables = std::get_if<LiftDragAerodynamics<double>>(&*stage.aerodynamics)) {
+    if (auto* tables = model_if<LiftDragAerodynamics<double>>(*stage.aerodynamics)) {
       if (h.coefficient > 1 || h.term != 0) {
         throw InputError("the control " + name + " sets coefficient " + std::to_string(h.coefficient) + ", term " +
                              std::to_string(h.term) + " of lift/drag tables",
                          "give coefficient 0 (drag) or 1 (lift), term 0");
       }
       h.coefficient == 0 ? tables->set_drag_multiplier(value) : tables->set_lift_multiplier(value);
-    } else {
-      std::get<CoefficientAerodynamics>(*stage.aerodynamics).set_multiplier(h.coefficient, h.term, value);
+    } else if (auto* sums = model_if<CoefficientAerodynamics<double>>(*stage.aerodynamics)) {
+      sums->set_multiplier(h.coefficient, h.term, value);
     }
   }
 
-  static Stage<double>& require_stage(PhaseInput<double>& phase, const std::string& name) {
+  static auto& require_stage(Phase& phase, const std::string& name) {
     if (!phase.stage) {
       throw InputError("the control " + name + " acts on a stage, but phase '" + phase.name + "' gives no stage",
                        "point it at a phase that gives a stage");
@@ -407,7 +408,7 @@ class TrajectoryProblem {
   }
 
   const Simulator& simulator_;
-  std::vector<PhaseInput<double>> phases_;
+  std::vector<Phase> phases_;
   SearchFormulation formulation_;
   SimulationOptions options_;
   std::vector<std::size_t> entry_phase_;

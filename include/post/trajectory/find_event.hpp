@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "post/core/error.hpp"
+#include "post/core/scalar.hpp"
 
 namespace post {
 
@@ -19,35 +20,36 @@ namespace post {
 /// \param at_h the state at `h`
 /// \param h in: the step that bracketed the event; out: the step to the event
 /// \return the state at the event. Throws `DomainError` after 100 iterations.
-template <class State, class Advance, class Distance>
-State find_event(const Advance& advance, const Distance& distance, double g0, const State& at_h, double g1,
-                 double tolerance, double& h) {
-  double a = 0.0, ga = g0, b = h, gb = g1;
+template <class State, class Advance, class Distance, Scalar T>
+State find_event(const Advance& advance, const Distance& distance, const T& g0, const State& at_h, const T& g1,
+                 const T& tolerance, T& h) {
+  using std::abs;
+  T a = T(0), ga = g0, b = h, gb = g1;
   State at_b = at_h;
   int kept = 0;  // which end stayed last time: -1 for a, +1 for b
   for (int iteration = 0; iteration < 100; ++iteration) {
-    if (std::abs(gb) <= tolerance) {
+    if (abs(gb) <= tolerance) {
       h = b;
       return at_b;
     }
-    double c = b - gb * (b - a) / (gb - ga);
-    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    T c = b - gb * (b - a) / (gb - ga);
+    if (!(c > a && c < b)) c = T(0.5) * (a + b);
     const State at_c = advance(c);
-    const double gc = distance(c, at_c);
-    if ((gc < 0.0) == (gb < 0.0)) {
+    const T gc = distance(c, at_c);
+    if ((gc < T(0)) == (gb < T(0))) {
       b = c;
       gb = gc;
       at_b = at_c;
-      if (kept == -1) ga /= 2.0;
+      if (kept == -1) ga = ga / T(2);
       kept = -1;
     } else {
-      if (std::abs(gc) <= tolerance) {
+      if (abs(gc) <= tolerance) {
         h = c;
         return at_c;
       }
       a = c;
       ga = gc;
-      if (kept == 1) gb /= 2.0;
+      if (kept == 1) gb = gb / T(2);
       kept = 1;
     }
   }

@@ -7,15 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "post/core/scalar.hpp"
 #include "post/dynamics/state3.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 
-/// \brief One recorded point: the dictionary and the integrated state.
+/// \brief One recorded point: the dictionary and the integrated state (`State3` in 3DOF).
+template <Scalar T, class State>
 struct TrajectorySample {
-  FlightVariables variables;
-  State3<double> state;
+  FlightVariables<T> variables;
+  State state;
 };
 
 /// \brief Which input an event applied: the start of phase `phase`, or interrupt `interrupt` of
@@ -28,19 +31,24 @@ struct EventSource {
 
 /// \brief An event: its name (the phase it starts, or the interrupt's), what it applied, and
 /// the trajectory just before (data in force until then) and just after (the new data).
+template <Scalar T, class State>
 struct EventRecord {
   std::string name;
   EventSource source;
-  TrajectorySample before;
-  TrajectorySample after;
+  TrajectorySample<T, State> before;
+  TrajectorySample<T, State> after;
 };
 
 /// \brief What a run produced: a sample after every step, both sides of every event in the order
 /// they occurred, and the state at the start of every phase (to restart from it).
+template <Scalar T, class State>
 struct SimulationResult {
-  std::vector<TrajectorySample> samples;
-  std::vector<EventRecord> events;
-  std::vector<TrajectorySample> phase_starts;
+  using Sample = TrajectorySample<T, State>;
+  using Event = EventRecord<T, State>;
+
+  std::vector<Sample> samples;
+  std::vector<Event> events;
+  std::vector<Sample> phase_starts;
   std::vector<std::size_t> phase_sample;  ///< the number of samples before each phase's first step
   /// The number of events before each phase's start event (for phase k > 0, `events[phase_event[k]]`
   /// starts it).
@@ -49,7 +57,7 @@ struct SimulationResult {
   /// The evaluations of the equations of motion by each phase's integrator (the dictionary's
   /// evaluations at samples and event iterates not counted).
   std::vector<std::size_t> phase_evaluations;
-  TrajectorySample final;
+  Sample final;
   /// Empty when every phase was flown; otherwise why the run stopped early (an altitude bound).
   std::string termination;
 };

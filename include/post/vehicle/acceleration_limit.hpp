@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "post/core/frames.hpp"
+#include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
 
 namespace post {
@@ -15,16 +16,18 @@ namespace post {
 /// mass `mass` (kg): the positive root of `eta^2 |T|^2 + 2 eta T.A + |A|^2 = (limit m)^2`. It is
 /// 1 without a limit (`limit <= 0`) or when full thrust is within it, and 0 when no throttle meets
 /// it (the aerodynamic force alone exceeds it).
-inline double throttle_for_acceleration_limit(double limit, const Vector3<Body>& thrust, const Vector3<Body>& aero,
-                                              double mass) {
-  const double thrust2 = thrust.squared_norm();
-  if (!(limit > 0.0) || !(thrust2 > 0.0)) return 1.0;
-  const double allowed = limit * mass;
-  if ((thrust + aero).norm() <= allowed) return 1.0;
-  const double b = dot(thrust, aero);
-  const double discriminant = b * b - thrust2 * (aero.squared_norm() - allowed * allowed);
-  if (!(discriminant > 0.0)) return 0.0;
-  return std::clamp((-b + std::sqrt(discriminant)) / thrust2, 0.0, 1.0);
+template <Scalar T>
+T throttle_for_acceleration_limit(const T& limit, const Vector3<Body, T>& thrust, const Vector3<Body, T>& aero,
+                                  const T& mass) {
+  using std::sqrt;
+  const T thrust2 = thrust.squared_norm();
+  if (!(limit > T(0)) || !(thrust2 > T(0))) return T(1);
+  const T allowed = limit * mass;
+  if ((thrust + aero).norm() <= allowed) return T(1);
+  const T b = dot(thrust, aero);
+  const T discriminant = b * b - thrust2 * (aero.squared_norm() - allowed * allowed);
+  if (!(discriminant > T(0))) return T(0);
+  return std::clamp(T((-b + sqrt(discriminant)) / thrust2), T(0), T(1));
 }
 
 }  // namespace post

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "post/core/error.hpp"
+#include "post/core/scalar.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
@@ -19,20 +21,22 @@ enum class SteeringUnknown { roll, yaw, pitch, throttle };
 
 /// \brief One steering equation: dictionary variable `variable` (any, including those computed
 /// from the forces) equals `value` (SI) within `tolerance`.
+template <Scalar T>
 struct SteeringEquation {
   std::string variable;
-  double value = 0.0;
-  double tolerance = 1e-9;
+  T value{};
+  T tolerance = T(1e-9);
 };
 
 /// \brief The equations and the variables they fix. Each evaluation of the equations of motion
 /// starts Newton's iteration from the channels' own laws (and full throttle), so that the
 /// right-hand side is a function of the time and state alone, as the integrators and restarts
 /// need; the Jacobian is by forward differences of `perturbation` (rad, or throttle).
+template <Scalar T>
 struct AccelerationSteering {
   std::vector<SteeringUnknown> unknowns;
-  std::vector<SteeringEquation> equations;
-  double perturbation = 1e-7;
+  std::vector<SteeringEquation<T>> equations;
+  T perturbation = T(1e-7);
   std::size_t max_iterations = 20;
 
   /// \brief Throws `InputError` for a system that is not square, an unknown listed twice, a
@@ -51,14 +55,15 @@ struct AccelerationSteering {
         }
       }
     }
-    for (const SteeringEquation& e : equations) {
-      find_flight_variable(e.variable);
-      if (!(e.tolerance > 0.0) || !std::isfinite(e.value)) {
+    using std::isfinite;
+    for (const SteeringEquation<T>& e : equations) {
+      find_flight_variable<T>(e.variable);
+      if (!(e.tolerance > T(0)) || !isfinite(e.value)) {
         throw InputError("the steering equation on " + e.variable + " needs a finite value and a positive tolerance",
                          "give them in SI units");
       }
     }
-    if (!(perturbation > 0.0) || max_iterations == 0) {
+    if (!(perturbation > T(0)) || max_iterations == 0) {
       throw InputError("generalized acceleration steering needs a positive perturbation and iteration limit",
                        "give perturbation > 0 and max_iterations >= 1");
     }

@@ -17,6 +17,7 @@
 #include "post/core/scalar.hpp"
 #include "post/core/table.hpp"
 #include "post/core/vector.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/aerodynamic_force.hpp"
 #include "post/vehicle/flight_variables.hpp"
 #include "post/vehicle/variable_table.hpp"
@@ -28,8 +29,9 @@ namespace post {
 /// table's multiplier and, when `multiplier` names a dictionary variable, times its value (POST's
 /// mnemonic multiplier: `C_A = C_A0(M) + C_A_alpha(M) alpha` is two terms, the second with
 /// multiplier "angle_of_attack").
+template <Scalar T>
 struct CoefficientTerm {
-  VariableTable::Tables table;
+  typename VariableTable<T>::Tables table;
   std::vector<std::string> arguments;
   std::string multiplier;
 };
@@ -44,22 +46,23 @@ enum class CoefficientAxes {
 /// and a reference area: `F_B = q S (-C_A, C_Y, -C_N)` (seed eq. 17). Names are resolved once,
 /// here; a term may depend on any dictionary variable computed before the forces (not thrust,
 /// mass flow, throttle or sensed acceleration).
+template <Scalar T>
 class CoefficientAerodynamics {
  public:
   /// \param first C_A or C_D; \param second C_N or C_L; \param side C_Y (may be empty)
-  CoefficientAerodynamics(CoefficientAxes axes, double reference_area, std::vector<CoefficientTerm> first,
-                          std::vector<CoefficientTerm> second, std::vector<CoefficientTerm> side = {})
+  CoefficientAerodynamics(CoefficientAxes axes, const T& reference_area, std::vector<CoefficientTerm<T>> first,
+                          std::vector<CoefficientTerm<T>> second, std::vector<CoefficientTerm<T>> side = {})
       : axes_(axes), reference_area_(validated_reference_area(reference_area)) {
     coefficients_[0] = resolve(std::move(first), "the first coefficient");
     coefficients_[1] = resolve(std::move(second), "the second coefficient");
     coefficients_[2] = resolve(std::move(side), "the side coefficient");
   }
 
-  double reference_area() const { return reference_area_; }
+  const T& reference_area() const { return reference_area_; }
 
   /// \brief The coefficients' values (C_A or C_D, C_N or C_L, C_Y) for the dictionary `known`.
-  std::array<double, 3> coefficients(const FlightVariables& known) const {
-    std::array<double, 3> c{};
+  std::array<T, 3> coefficients(const FlightVariables<T>& known) const {
+    std::array<T, 3> c{};
     for (std::size_t i = 0; i < 3; ++i) {
       for (const Term& term : coefficients_[i])
         c[i] += term.value(known);
@@ -69,16 +72,16 @@ class CoefficientAerodynamics {
 
   /// \brief Force (N) in body axes for the dictionary `known` (angle of attack, dynamic pressure
   /// and every term's arguments set).
-  Vector3<Body> force(const FlightVariables& known) const {
+  Vector3<Body, T> force(const FlightVariables<T>& known) const {
     const auto [first, second, side] = coefficients(known);
-    const AxialNormal<double> body = axes_ == CoefficientAxes::lift_drag
-                                         ? axial_normal_from_lift_drag(first, second, known.angle_of_attack)
-                                         : AxialNormal<double>{first, second};
+    const AxialNormal<T> body = axes_ == CoefficientAxes::lift_drag
+                                    ? axial_normal_from_lift_drag(first, second, known.angle_of_attack)
+                                    : AxialNormal<T>{first, second};
     return aerodynamic_force(known.dynamic_pressure, reference_area_, body, side);
   }
 
   /// \brief True when a term's argument or multiplier is the dictionary field `variable`.
-  bool uses(double FlightVariables::*variable) const {
+  bool uses(FlightVariable<T> variable) const {
     for (const auto& terms : coefficients_) {
       for (const Term& term : terms) {
         if (term.multiplier == variable || term.table.uses(variable)) return true;
@@ -89,7 +92,7 @@ class CoefficientAerodynamics {
 
   /// \brief Sets the table multiplier of term `term` of coefficient `coefficient` (0: C_A or
   /// C_D, 1: C_N or C_L, 2: C_Y), as POST's input or the optimizer does.
-  void set_multiplier(std::size_t coefficient, std::size_t term, double multiplier) {
+  void set_multiplier(std::size_t coefficient, std::size_t term, const T& multiplier) {
     if (coefficient >= 3 || term >= coefficients_[coefficient].size()) {
       throw InputError("there is no term " + std::to_string(term + 1) + " of aerodynamic coefficient " +
                            std::to_string(coefficient + 1) + " (it has " +
@@ -101,26 +104,26 @@ class CoefficientAerodynamics {
 
  private:
   struct Term {
-    VariableTable table;
-    double FlightVariables::*multiplier = nullptr;
+    VariableTable<T> table;
+    FlightVariable<T> multiplier = nullptr;
 
-    double value(const FlightVariables& v) const { return multiplier ? table(v) * (v.*multiplier) : table(v); }
+    T value(const FlightVariables<T>& v) const { return multiplier ? table(v) * (v.*multiplier) : table(v); }
   };
 
-  static std::vector<Term> resolve(std::vector<CoefficientTerm> terms, const std::string& which) {
+  static std::vector<Term> resolve(std::vector<CoefficientTerm<T>> terms, const std::string& which) {
     std::vector<Term> resolved;
     for (std::size_t k = 0; k < terms.size(); ++k) {
-      CoefficientTerm& term = terms[k];
+      CoefficientTerm<T>& term = terms[k];
       const std::string where = which + ", term " + std::to_string(k + 1);
       resolved.push_back(
-          {VariableTable(std::move(term.table), term.arguments, where),
-           term.multiplier.empty() ? nullptr : VariableTable::known_before_forces(term.multiplier, where)});
+          {VariableTable<T>(std::move(term.table), term.arguments, where),
+           term.multiplier.empty() ? nullptr : VariableTable<T>::known_before_forces(term.multiplier, where)});
     }
     return resolved;
   }
 
   CoefficientAxes axes_;
-  double reference_area_;
+  T reference_area_;
   std::array<std::vector<Term>, 3> coefficients_;
 };
 

@@ -11,15 +11,18 @@
 #include <vector>
 
 #include "post/core/error.hpp"
+#include "post/core/scalar.hpp"
 #include "post/core/table.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
 
 /// \brief A table of up to three dictionary variables, in any of them known before the forces.
+template <Scalar T>
 class VariableTable {
  public:
-  using Tables = std::variant<Table<0>, Table<1>, Table<2>, Table<3>>;
+  using Tables = std::variant<Table<0, T>, Table<1, T>, Table<2, T>, Table<3, T>>;
 
   /// \param table the values; \param arguments one name (or POST short name) per dimension;
   /// \param where what the table is, for error messages
@@ -37,7 +40,7 @@ class VariableTable {
   }
 
   /// \brief The table's value for the dictionary `v`.
-  double operator()(const FlightVariables& v) const {
+  T operator()(const FlightVariables<T>& v) const {
     return std::visit(
         [&](const auto& t) {
           constexpr std::size_t n = std::decay_t<decltype(t)>::dimensions;
@@ -54,26 +57,25 @@ class VariableTable {
   }
 
   /// \brief True when an argument is the dictionary field `variable`.
-  bool uses(double FlightVariables::*variable) const {
+  bool uses(FlightVariable<T> variable) const {
     for (const auto field : argument_)
       if (field && field == variable) return true;
     return false;
   }
 
   /// \brief Sets the table's multiplier, as POST's input or the optimizer does.
-  void set_multiplier(double multiplier) {
+  void set_multiplier(const T& multiplier) {
     std::visit([&](auto& t) { t.set_multiplier(multiplier); }, table_);
   }
 
   /// \brief The field of `name`, which must be known before the forces are: not thrust, mass
   /// flow, throttle, sensed acceleration or a rate computed from the acceleration.
-  static double FlightVariables::*known_before_forces(const std::string& name, const std::string& where) {
-    const auto f = find_flight_variable(name).field;
-    if (f == &FlightVariables::thrust || f == &FlightVariables::mass_flow || f == &FlightVariables::throttle ||
-        f == &FlightVariables::sensed_acceleration || f == &FlightVariables::sensed_acceleration_x ||
-        f == &FlightVariables::sensed_acceleration_y || f == &FlightVariables::sensed_acceleration_z ||
-        f == &FlightVariables::relative_speed_rate || f == &FlightVariables::heat_rate_rate ||
-        f == &FlightVariables::relative_flight_path_angle_rate) {
+  static FlightVariable<T> known_before_forces(const std::string& name, const std::string& where) {
+    using V = FlightVariables<T>;
+    const auto f = find_flight_variable<T>(name).field;
+    if (f == &V::thrust || f == &V::mass_flow || f == &V::throttle || f == &V::sensed_acceleration ||
+        f == &V::sensed_acceleration_x || f == &V::sensed_acceleration_y || f == &V::sensed_acceleration_z ||
+        f == &V::relative_speed_rate || f == &V::heat_rate_rate || f == &V::relative_flight_path_angle_rate) {
       throw InputError(where + " depends on '" + name + "', which is computed from the forces",
                        "use a variable known before the forces (Mach, angle of attack, altitude, ...)");
     }
@@ -82,7 +84,7 @@ class VariableTable {
 
  private:
   Tables table_;
-  std::array<double FlightVariables::*, 3> argument_{};
+  std::array<FlightVariable<T>, 3> argument_{};
 };
 
 }  // namespace post

@@ -1,0 +1,159 @@
+#pragma once
+/// \file
+/// \brief What a vehicle flies in: the planet, its atmosphere, gravity and winds, and where the
+/// run starts; and the dictionary's variables that follow from the state, the time and the phase
+/// data before the attitude is known (the first half of every evaluation).
+
+#include <cmath>
+#include <concepts>
+#include <utility>
+
+#include "post/core/frames.hpp"
+#include "post/core/rotation.hpp"
+#include "post/core/scalar.hpp"
+#include "post/core/vector.hpp"
+#include "post/dynamics/attitude_frames.hpp"
+#include "post/dynamics/launch_site.hpp"
+#include "post/dynamics/range_reference.hpp"
+#include "post/planet/concepts.hpp"
+#include "post/planet/ellipsoid.hpp"
+#include "post/planet/geopotential.hpp"
+#include "post/planet/planet.hpp"
+#include "post/planet/planet_frames.hpp"
+#include "post/planet/wind.hpp"
+#include "post/vehicle/flight_variables.hpp"
+
+namespace post {
+
+/// \brief The planet (`Planet`), its atmosphere `A`, gravity model `G` and wind model `W`, and
+/// the launch site, with the frames that follow from them (the launch frame and the range's
+/// great circle), composed at compile time.
+template <Scalar T, Atmosphere A, class G, WindModel W>
+requires GravityModel<G, T>
+class FlightEnvironment {
+ public:
+  FlightEnvironment(Planet<T> planet, A atmosphere, LaunchSite<T> site, G gravity, W wind)
+      : planet_(validated(std::move(planet))),
+        gravity_(std::move(gravity)),
+        wind_(std::move(wind)),
+        ellipsoid_(planet_.ellipsoid()),
+        atmosphere_(std::move(atmosphere)),
+        site_(site.validate()),
+        C_launch_eci_(launch_from_eci(ellipsoid_.geodetic_latitude_on_surface(site.geocentric_latitude), site.longitude,
+                                      site.azimuth)),
+        range_(RangeReference<T>::through(site.geocentric_latitude, site.longitude, site.relative_heading)) {}
+
+  const Planet<T>& planet() const { return planet_; }
+  const A& atmosphere() const { return atmosphere_; }
+  const G& gravity() const { return gravity_; }
+  const W& wind() const { return wind_; }
+  const LaunchSite<T>& site() const { return site_; }
+  /// \brief `C_launch_eci` of the inertial launch frame at the site.
+  const Rotation<Launch, Eci, T>& launch_frame() const { return C_launch_eci_; }
+
+  /// \brief The same environment with the run starting from `site`.
+  FlightEnvironment with_site(const LaunchSite<T>& site) const {
+    return FlightEnvironment(planet_, atmosphere_, site, gravity_, wind_);
+  }
+
+  /// \brief The position (m) and velocity (m/s) in ECI at t = 0: at the site, moving with the
+  /// rotating planet plus the site's relative velocity, `V (cos(gamma) cos(psi), cos(gamma)
+  /// sin(psi), -sin(gamma))` in the geocentric north-east-down axes.
+  std::pair<Vector3<Eci, T>, Vector3<Eci, T>> initial_position_velocity() const {
+    using std::cos;
+    using std::sin;
+    const T radius = ellipsoid_.surface_radius(site_.geocentric_latitude) + site_.altitude;
+    const T c = cos(site_.geocentric_latitude);
+    const Vector3<Eci, T> r(radius * c * cos(site_.longitude), radius * c * sin(site_.longitude),
+                            radius * sin(site_.geocentric_latitude));
+    const T v = site_.relative_speed, gamma = site_.relative_flight_path_angle, psi = site_.relative_heading;
+    const Vector3<Geographic, T> v_ned(v * cos(gamma) * cos(psi), v * cos(gamma) * sin(psi), -v * sin(gamma));
+    return {r, cross(planet_angular_velocity(planet_), r) + geographic_from_eci(r).inverse() * v_ned};
+  }
+
+  /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
+  /// time `t` (s) and state `x` under the phase data `active`, and returns the velocity relative
+  /// to the air (ECI); the latitude, longitude, ranges, flight-path angles and altitude rate only
+  /// `with_angles`, else 0.
+  template <class Data, class State>
+  Vector3<Eci, T> variables_before_attitude(const Data& active, const T& t, const State& x, bool with_angles,
+                                            FlightVariables<T>& f) const {
+    using std::atan2;
+    const Vector3<Eci, T>& r = x.position;
+    const Vector3<Eci, T>& v = x.velocity;
+    f.time = t;
+    f.time_since_event = t - active.event_time;
+    f.time_reference_1 = active.time_reference(0, t);
+    f.time_reference_2 = active.time_reference(1, t);
+    f.time_reference_3 = active.time_reference(2, t);
+    f.mass = x.mass;
+    f.weight = x.mass * T(kStandardGravity);
+    f.propellant_mass = x.mass - active.stage.structure_mass;
+    f.propellant_consumed = active.consumed_at_event + (active.mass_at_event - x.mass) * active.consumed_fraction;
+    f.altitude = ellipsoid_.radial_altitude(r);
+    const AtmosphereState<T> air = atmosphere_(f.altitude);
+    f.pressure = air.pressure;
+    f.temperature = air.temperature;
+    f.density = air.density;
+    const Vector3<Eci, T> v_relative = earth_relative_velocity(planet_, r, v);
+    const Vector3<Eci, T> v_air = atmosphere_velocity(r, v_relative, f.altitude);
+    f.relative_speed = v_relative.norm();
+    f.atmosphere_speed = std::same_as<W, NoWind<T>> ? f.relative_speed : v_air.norm();
+    f.inertial_speed = v.norm();
+    f.mach = air.speed_of_sound > T(0) ? f.atmosphere_speed / air.speed_of_sound : T(0);
+    f.dynamic_pressure = T(0.5) * air.density * f.atmosphere_speed * f.atmosphere_speed;
+    if (with_angles) {
+      const Vector3<Ecr, T> r_ecr = ecr_from_eci(planet_, t) * r;
+      f.geocentric_latitude = Ellipsoid<T>::geocentric_latitude(r);
+      f.longitude = atan2(r_ecr.y(), r_ecr.x());
+      f.downrange = range_.downrange(r_ecr, planet_.equatorial_radius);
+      f.crossrange = range_.crossrange(r_ecr, planet_.equatorial_radius);
+      // atan2 of the radial and horizontal components: no asin of a ratio rounded past 1.
+      f.inertial_flight_path_angle = atan2(dot(r, v), cross(r, v).norm());
+      f.relative_flight_path_angle = atan2(dot(r, v_relative), cross(r, v_relative).norm());
+      f.altitude_rate = dot(r, v) / r.norm();
+    } else {
+      f.geocentric_latitude = f.longitude = f.downrange = f.crossrange = f.inertial_flight_path_angle =
+          f.relative_flight_path_angle = f.altitude_rate = T(0);
+    }
+    f.heat_load = x.heat_load;
+    f.heating_indicator = x.heating_indicator;
+    if (active.heats) {
+      f.heat_rate = active.heating.heat_rate(f);
+      f.tps_mass = active.heating.tps_mass(x.heat_load);
+    } else {
+      f.heat_rate = f.tps_mass = T(0);
+    }
+    return v_air;
+  }
+
+ private:
+  /// The velocity relative to the air in ECI, `V_A = V_I - Omega_p x r - V_W` (seed eq. 4 and the
+  /// equation after it), from the Earth-relative velocity; the wind's north-east-down axes come
+  /// from the position (geocentric).
+  Vector3<Eci, T> atmosphere_velocity(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v_relative,
+                                      const T& altitude) const {
+    if constexpr (std::same_as<W, NoWind<T>>) {
+      return v_relative;
+    } else {
+      const Vector3<Geographic, T> w = wind_(altitude);
+      return v_relative - geographic_from_eci(r).inverse_times(w);
+    }
+  }
+
+  static Planet<T> validated(Planet<T> planet) {
+    planet.validate();
+    return planet;
+  }
+
+  Planet<T> planet_;
+  G gravity_;
+  W wind_;
+  Ellipsoid<T> ellipsoid_;
+  A atmosphere_;
+  LaunchSite<T> site_;
+  Rotation<Launch, Eci, T> C_launch_eci_;
+  RangeReference<T> range_;
+};
+
+}  // namespace post

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// \brief Which smooth piece of the right-hand side a state lies in, for the adaptive
+/// integrators that end their steps where it changes.
+
+#include <array>
+#include <cstddef>
+
+#include "post/core/one_of.hpp"
+#include "post/core/scalar.hpp"
+#include "post/dynamics/phase_data.hpp"
+#include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/lift_drag_aerodynamics.hpp"
+#include "post/vehicle/steering.hpp"
+
+namespace post {
+
+/// \brief The piece: the atmosphere's layer (for atmospheres that tell), the (alpha, Mach)
+/// intervals of lift/drag tables, whether the acceleration limit throttles, and the intervals of
+/// steering tables. Within a piece the equations are smooth.
+using ModelPiece = std::array<std::ptrdiff_t, 9>;
+
+/// \brief The piece of the dictionary `v` (an evaluation's) under `active` in `atmosphere`.
+template <Scalar T, class Models, class Atmosphere>
+ModelPiece model_piece(const Atmosphere& atmosphere, const PhaseData<T, Models>& active, const FlightVariables<T>& v) {
+  ModelPiece key{};
+  if constexpr (requires { atmosphere.piece(v.altitude); }) {
+    key[0] = static_cast<std::ptrdiff_t>(atmosphere.piece(v.altitude));
+  }
+  if constexpr (Models::template has_aerodynamic_model<LiftDragAerodynamics<T>, T>) {
+    if (active.stage.aerodynamics) {
+      if (const auto* tables = model_if<LiftDragAerodynamics<T>>(*active.stage.aerodynamics)) {
+        const auto drag = tables->drag().piece(v.angle_of_attack, v.mach);
+        const auto lift = tables->lift().piece(v.angle_of_attack, v.mach);
+        key[1] = drag[0];
+        key[2] = drag[1];
+        key[3] = lift[0];
+        key[4] = lift[1];
+      }
+    }
+  }
+  key[5] = v.throttle < T(1);
+  for (int c = 0; c < 3; ++c) {
+    if (const auto* table = model_if<SteeringTable<T>>(active.channel[c].law)) {
+      key[6 + c] = table->table.piece(v.*active.channel[c].argument)[0];
+    }
+  }
+  return key;
+}
+
+}  // namespace post

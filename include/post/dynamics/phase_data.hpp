@@ -1,0 +1,95 @@
+#pragma once
+/// \file
+/// \brief The phase data in force: what the equations of motion read of the vehicle, its
+/// steering and the phase's options, as the last event left them. trajectory/phase_setup.hpp
+/// fills it from a phase's input; nothing here knows events.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "post/core/frames.hpp"
+#include "post/core/scalar.hpp"
+#include "post/core/vector.hpp"
+#include "post/dynamics/attitude.hpp"
+#include "post/dynamics/ground_constraint.hpp"
+#include "post/dynamics/steering_in_force.hpp"
+#include "post/fwd.hpp"
+#include "post/vehicle/acceleration_steering.hpp"
+#include "post/vehicle/aeroheating.hpp"
+#include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/stage.hpp"
+
+namespace post {
+
+/// \brief The data in force between two events.
+/// \tparam Models the model set (vehicle/model_set.hpp)
+template <Scalar T, class Models>
+struct PhaseData {
+  using Channel = SteeringInForce<T, typename Models::template channel_law<T>>;
+
+  Stage<T, Models> stage;
+  /// The rocket engines' full-throttle thrust is `rocket_vacuum_thrust - p rocket_exit_area`
+  /// (the sums of u_e T_vac,e and of u_e A_e,e over the rockets, body axes).
+  Vector3<Body, T> rocket_vacuum_thrust;
+  Vector3<Body, T> rocket_exit_area;
+  T rocket_mass_flow{};                                 ///< kg/s at full throttle
+  std::array<Vector3<Body, T>, 15> thrust_direction{};  ///< of each engine
+  std::array<std::size_t, 15> air_breathing{};          ///< indices of the turbojets and ramjets
+  std::size_t air_breathing_count = 0;
+  std::optional<std::vector<std::size_t>> propellant_engines;  ///< counted in propellant_consumed
+  /// propellant_consumed = consumed_at_event + (mass_at_event - m) consumed_fraction (seed
+  /// eq. 9): every engine burns at the common throttle, so the counted engines' share of the
+  /// flow is constant between events.
+  T consumed_at_event{};
+  T mass_at_event{};
+  T consumed_fraction = T(1);
+  Channel channel[3]{};  ///< roll, yaw, pitch
+  AttitudeAngles attitude = AttitudeAngles::inertial_euler;
+  GroundConstraint constraint = GroundConstraint::none;
+  T max_acceleration{};  ///< m/s^2; <= 0: none
+  T event_time{};        ///< s, the latest event
+  /// The time references: each is base + rate (t - since).
+  std::array<T, 3> time_reference_base{}, time_reference_rate{T(1), T(1), T(1)}, time_reference_since{};
+  bool steering_needs_angles = false;          ///< a law's argument is a latitude, longitude or path angle
+  bool aerodynamics_need_angles = false;       ///< so is a coefficient term's argument or multiplier
+  bool aerodynamics_need_wind_angles = false;  ///< a term uses the sideslip or bank angle
+  Aeroheating<T, Models> heating;              ///< the heat rate model and TPS panels
+  bool heats = false;                          ///< the heat rate model is not NoHeating
+  bool heating_needs_angles = false;           ///< a heating table reads a latitude, longitude or path angle
+  /// A feedback law's F_a or Fdot_a follows from the attitude: it is read at the nominal angles.
+  bool feedback_after_attitude = false;
+  std::optional<AccelerationSteering<T>> acceleration_steering;  ///< solves the steering by equations
+  std::array<FlightVariable<T>, 4> steering_equation_fields{};
+  int guidance_mode = 0;  ///< nonzero: the user guidance steers, in this mode
+  /// `sensed_acceleration_rate` is computed: from the first event whose steering, end criterion
+  /// or interrupts use it on (NaN before).
+  bool computes_load_rate = false;
+
+  /// \brief Time reference `i` (s) at `t`.
+  T time_reference(std::size_t i, const T& t) const {
+    return time_reference_base[i] + time_reference_rate[i] * (t - time_reference_since[i]);
+  }
+};
+
+/// \brief The dictionary variables computed only when a model needs them (the latitude,
+/// longitude, ranges, flight-path angles and altitude rate).
+template <Scalar T>
+inline constexpr std::array<FlightVariable<T>, 7> kAngleFields{&FlightVariables<T>::geocentric_latitude,
+                                                               &FlightVariables<T>::longitude,
+                                                               &FlightVariables<T>::downrange,
+                                                               &FlightVariables<T>::crossrange,
+                                                               &FlightVariables<T>::inertial_flight_path_angle,
+                                                               &FlightVariables<T>::relative_flight_path_angle,
+                                                               &FlightVariables<T>::altitude_rate};
+
+/// \brief True when `field` is one of `kAngleFields`.
+template <Scalar T>
+bool needs_angles(FlightVariable<T> field) {
+  for (const auto angle : kAngleFields<T>)
+    if (angle == field) return true;
+  return false;
+}
+
+}  // namespace post

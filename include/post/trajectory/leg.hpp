@@ -1,0 +1,172 @@
+#pragma once
+/// \file
+/// \brief A leg: the integration between two events, for any dynamics. It watches criteria
+/// (dictionary fields and their target values), lands steps on criteria in time, locates the
+/// earliest crossing in a step by the secant time-to-go iteration (seed eq. 30), records a sample
+/// after every step, and stops at the first event or where a step leaves the altitude bounds.
+/// The integrators' loops (leg_integrators.hpp) are written over this.
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/core/scalar.hpp"
+#include "post/dynamics/concepts.hpp"
+#include "post/trajectory/find_event.hpp"
+#include "post/trajectory/phase_validation.hpp"
+#include "post/trajectory/simulation_options.hpp"
+#include "post/trajectory/simulation_result.hpp"
+#include "post/vehicle/flight_variables.hpp"
+
+namespace post {
+
+/// \brief A criterion a leg watches: the dictionary field, its target value, and its distance
+/// (field minus target) at the leg's current point.
+template <Scalar T>
+struct Crossing {
+  FlightVariable<T> field = nullptr;
+  T target{};
+  T distance{};
+};
+
+/// \brief What a leg flies: the dynamics and the data in force, the criteria (the phase's end
+/// first, then the armed interrupts), the options, where the samples go, and the phase's
+/// counts of evaluations and steps. `t` and `x` are the leg's current point, which it moves.
+template <Dynamics D>
+struct Leg {
+  using T = typename D::scalar;
+  using State = typename D::State;
+
+  const D& dynamics;
+  const typename D::Data& active;
+  std::vector<Crossing<T>>& criteria;
+  const SimulationOptions& options;
+  std::vector<TrajectorySample<T, State>>& samples;
+  std::size_t& evaluations;
+  std::size_t& steps;
+  T& t;
+  State& x;
+
+  /// \brief The right-hand side in force, counting its evaluations.
+  auto derivative() const {
+    return [this](const T& time, const State& state) {
+      ++evaluations;
+      return dynamics.derivative(active, time, state);
+    };
+  }
+
+  /// \brief The dictionary at (time, state).
+  FlightVariables<T> variables(const T& time, const State& state) const {
+    FlightVariables<T> v;
+    dynamics.derivative(active, time, state, &v);
+    return v;
+  }
+};
+
+/// \brief How a leg ended: at criterion `event` (0: the phase's end), or, with none, where a
+/// step left the altitude bounds.
+using LegEnd = std::optional<std::size_t>;
+
+namespace detail {
+
+/// Counts a step of `leg`, and throws `DomainError` past the time or step limit.
+template <class Leg>
+void count_step(const Leg& leg) {
+  if (!(to_double(leg.t) <= leg.options.max_time) || ++leg.steps > leg.options.max_steps) {
+    const auto& end = leg.criteria.front();
+    std::ostringstream problem;
+    problem << "the event " << flight_variable_name(end.field) << " = " << end.target
+            << " did not occur within t = " << leg.options.max_time << " s and " << leg.options.max_steps << " steps";
+    throw DomainError(problem.str(), "check the criterion's value, or raise SimulationOptions::max_time");
+  }
+}
+
+/// The step (at most `h`) and, when it lands on one, the criterion in time due first: criteria
+/// in time grow at 1 s/s, so the step that reaches one is made to end on it, leaving no sliver
+/// step to rounding (within the event tolerance).
+template <class Leg, Scalar T>
+std::pair<T, std::optional<std::size_t>> landing_step(const Leg& leg, T h) {
+  std::optional<std::size_t> landing;
+  const T tolerance = T(leg.options.event_tolerance);
+  for (std::size_t i = 0; i < leg.criteria.size(); ++i) {
+    const Crossing<T>& c = leg.criteria[i];
+    const T due = -c.distance;
+    if (is_time(c.field) && due <= h + tolerance && (!landing || due < h)) {
+      h = due;
+      landing = i;
+    }
+  }
+  return {h, landing};
+}
+
+template <class State>
+void require_finite(const State& x, double t) {
+  if (!x.finite()) {
+    ErrorLocation where;
+    where.time = t;
+    throw DomainError("the state became non-finite", "check the vehicle data and the step size", where);
+  }
+}
+
+}  // namespace detail
+
+/// \brief Ends a step of `h` from the leg's point to `next`: finds the earliest event in it (the
+/// `landing` criterion, or a sign change located by the secant iteration on `state_at(c)`, the
+/// state a time `c` into the step from a retaken step or the dense output), records the sample at
+/// the step's end or at the event, and moves the leg there. Returns the leg's end when the step
+/// ends on an event or leaves the altitude bounds, else nothing.
+template <class Leg, class StateAt>
+std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optional<std::size_t> landing,
+                                  const typename Leg::State& next, const StateAt& state_at) {
+  using T = typename Leg::T;
+  using State = typename Leg::State;
+  using std::isnan;
+  detail::require_finite(next, to_double(leg.t + h));
+  TrajectorySample<T, State> end_sample{leg.variables(leg.t + h, next), next};
+  struct {
+    std::optional<std::size_t> which;
+    T h = T(std::numeric_limits<double>::infinity());
+    State at;
+  } first;
+  const T t = leg.t;
+  for (std::size_t i = 0; i < leg.criteria.size(); ++i) {
+    Crossing<T>& c = leg.criteria[i];
+    const T g0 = c.distance;
+    T g1 = end_sample.variables.*c.field - c.target;
+    c.distance = g1;
+    if (isnan(g1)) {
+      throw DomainError("the event criterion " + std::string(flight_variable_name(c.field)) + " became NaN",
+                        "check the state and the criterion");
+    }
+    T event_h = h;
+    State at = next;
+    if (landing == i) {
+      c.distance = T(0);
+    } else if (is_time(c.field) || !(g1 == T(0) || (g0 < T(0)) != (g1 < T(0)))) {
+      continue;
+    } else {
+      const auto distance = [&](const T& into, const State& state) {
+        return leg.variables(T(t + into), state).*c.field - c.target;
+      };
+      at = find_event(state_at, distance, g0, next, g1, T(leg.options.event_tolerance), event_h);
+    }
+    if (event_h < first.h) first = {i, event_h, at};
+  }
+  if (first.which) end_sample = {leg.variables(leg.t + first.h, first.at), first.at};
+  leg.t += first.which ? first.h : h;
+  leg.x = first.which ? first.at : next;
+  const T altitude = end_sample.variables.altitude;
+  leg.samples.push_back(std::move(end_sample));
+  if (to_double(altitude) < leg.options.min_altitude || to_double(altitude) > leg.options.max_altitude) {
+    return LegEnd();
+  }
+  if (first.which) return first.which;
+  return std::nullopt;
+}
+
+}  // namespace post

@@ -1,0 +1,421 @@
+#pragma once
+/// \file
+/// \brief The phase engine (seed, "Trajectory Simulation"): a trajectory flown phase by phase
+/// between events, for any `Dynamics`. Each phase ends at its primary event; secondary and roving
+/// events (`InterruptEvent`) interrupt it, apply their changes and let it go on. Events at one
+/// instant occur primary first, then the interrupts that are met, in the order they were armed.
+/// Both sides of every event are recorded, and a run restarts from any phase to the last bit.
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/core/one_of.hpp"
+#include "post/core/scalar.hpp"
+#include "post/dynamics/concepts.hpp"
+#include "post/dynamics/launch_site.hpp"
+#include "post/trajectory/leg.hpp"
+#include "post/trajectory/leg_integrators.hpp"
+#include "post/trajectory/phase.hpp"
+#include "post/trajectory/phase_setup.hpp"
+#include "post/trajectory/phase_validation.hpp"
+#include "post/trajectory/simulation_options.hpp"
+#include "post/trajectory/simulation_result.hpp"
+#include "post/vehicle/flight_variables.hpp"
+
+namespace post {
+
+/// \brief Flies phases (`PhaseInput`) with the equations of motion `D`, which it is constructed
+/// from (its constructor's arguments are the dynamics'). The members that fly are defined out of
+/// the class, so that a program may compile them once: `template class post::PhaseEngine<D>;` in
+/// one file and `extern template class post::PhaseEngine<D>;` where it is used.
+template <Dynamics D>
+class PhaseEngine {
+ public:
+  using dynamics_type = D;
+  using scalar = typename D::scalar;
+  using State = typename D::State;
+  using models = typename D::models;
+  /// The input of a phase.
+  using Phase = PhaseInput<scalar, models>;
+  /// The data in force, as the dynamics read it.
+  using PhaseData = typename D::Data;
+  using Result = SimulationResult<scalar, State>;
+  /// The smooth piece of the right-hand side (`Dynamics::piece`).
+  using Piece = decltype(std::declval<const D&>().piece(std::declval<const PhaseData&>(), std::declval<const scalar&>(),
+                                                        std::declval<const State&>()));
+
+  template <class... Args>
+  requires std::constructible_from<D, Args...>
+  explicit(sizeof...(Args) == 1) PhaseEngine(Args&&... args) : dynamics_(std::forward<Args>(args)...) {}
+
+  const D& dynamics() const { return dynamics_; }
+  const LaunchSite<scalar>& site() const { return dynamics_.site(); }
+
+  /// \brief The same engine starting from `site` (the optimizer's controls on the initial state).
+  PhaseEngine with_site(const LaunchSite<scalar>& site) const { return PhaseEngine(dynamics_.with_site(site)); }
+
+  /// \brief The same engine with user guidance `guidance`, which steers the phases whose
+  /// `PhaseInput::guidance` mode is nonzero.
+  template <class Guidance>
+  requires requires(const D& d, Guidance g) { d.with_guidance(std::move(g)); }
+  auto with_guidance(Guidance guidance) const {
+    return PhaseEngine<decltype(dynamics_.with_guidance(std::move(guidance)))>(
+        dynamics_.with_guidance(std::move(guidance)));
+  }
+
+  /// \brief The state at t = 0 with mass `mass` (kg).
+  State initial_state(const scalar& mass) const { return dynamics_.initial_state(mass); }
+
+  /// \brief The phase data in force at the start of a run whose first phase is `input`, and the
+  /// initial state in `x`: what `derivative` needs to drive another integrator.
+  PhaseData first_phase(const Phase& input, State& x) const;
+
+  /// \brief Runs `phases` in order from the start. The first phase must give a stage.
+  Result run(const std::vector<Phase>& phases, const SimulationOptions& options = {}) const;
+
+  /// \brief Reruns from the start of phase `k` of `previous`, a run of the same phases before
+  /// `k` (phase `k` and later may differ): the phase data in force and the armed events are
+  /// rebuilt by replaying the recorded events, and the trajectory before phase `k` is copied.
+  /// The result equals a full `run(phases)` to the last bit, at the cost of the phases from `k` on.
+  Result rerun_from(const Result& previous, std::size_t k, const std::vector<Phase>& phases,
+                    const SimulationOptions& options = {}) const;
+
+  /// \brief Which smooth piece of the right-hand side (t, x) lies in (`Dynamics::piece`).
+  Piece piece(const PhaseData& active, const scalar& t, const State& x) const { return dynamics_.piece(active, t, x); }
+
+  /// \brief The right-hand side at (t, x) under `active`; fills the dictionary when `out` is given.
+  State derivative(const PhaseData& active, const scalar& t, const State& x,
+                   FlightVariables<scalar>* out = nullptr) const {
+    return dynamics_.derivative(active, t, x, out);
+  }
+
+ private:
+  using T = scalar;
+  using Sample = TrajectorySample<T, State>;
+
+  /// An interrupt being monitored: which one, its next value, its criterion and its distance
+  /// (criterion minus value) at the current point.
+  struct ArmedEvent {
+    std::size_t phase = 0;
+    std::size_t index = 0;
+    std::size_t next = 0;
+    const FlightVariableInfo<T>* criterion = nullptr;
+    T distance{};
+  };
+
+  /// Where a run is: the data in force, the time, the state, the armed interrupts, and the
+  /// criteria of the leg in flight (kept to reuse their storage).
+  struct Run {
+    PhaseData active;
+    LegSettings<T, models> leg;
+    T t{};
+    State x;
+    std::vector<ArmedEvent> armed;
+    std::vector<Crossing<T>> criteria;
+  };
+
+  void apply(const Phase& input, const EndCriterion<T>& end, Run& run, bool first) const;
+  void fly(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Result& result,
+           Run& run) const;
+  void start_phase(const std::vector<Phase>& phases, std::size_t k, Result& result, Run& run) const;
+  void begin_phase(const std::vector<Phase>& phases, std::size_t k, Run& run) const;
+  void begin_interrupt(const std::vector<Phase>& phases, std::size_t k, const EventSource& source, Run& run) const;
+  template <class Begin>
+  void replay(const std::vector<Phase>& phases, std::size_t k, Run& run, const Begin& begin) const;
+  void fire_interrupt(const std::vector<Phase>& phases, std::size_t k, std::size_t armed, Run& run, Result& result,
+                      Sample before) const;
+  void fire_met_interrupts(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Run& run,
+                           Result& result, FlightVariables<T>& now) const;
+  bool fly_phase(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Run& run,
+                 Result& result) const;
+
+  FlightVariables<T> variables(const PhaseData& active, const T& t, const State& x) const {
+    FlightVariables<T> v;
+    dynamics_.derivative(active, t, x, &v);
+    return v;
+  }
+  Sample sample(const PhaseData& active, const T& t, const State& x) const { return {variables(active, t, x), x}; }
+
+  static std::string phase_name(const std::vector<Phase>& phases, std::size_t k) {
+    return phases[k].name.empty() ? std::to_string(k + 1) : phases[k].name;
+  }
+  static std::string describe(const std::string& variable, const T& value) {
+    std::ostringstream text;
+    text << variable << " = " << value;
+    return text.str();
+  }
+  static const InterruptEvent<T, models>& interrupt(const std::vector<Phase>& phases, const ArmedEvent& a) {
+    return phases[a.phase].interrupts[a.index];
+  }
+  static const T& value(const std::vector<Phase>& phases, const ArmedEvent& a) {
+    return interrupt(phases, a).values[a.next];
+  }
+
+  D dynamics_;
+};
+
+template <Dynamics D>
+auto PhaseEngine<D>::first_phase(const Phase& input, State& x) const -> PhaseData {
+  Run run;
+  apply(input, input.end, run, true);
+  x = run.x;
+  return run.active;
+}
+
+template <Dynamics D>
+auto PhaseEngine<D>::run(const std::vector<Phase>& phases, const SimulationOptions& options) const -> Result {
+  if (phases.empty()) throw InputError("there are no phases to fly", "give at least one phase");
+  options.validate();
+  Result result;
+  Run run;
+  fly(phases, 0, options, result, run);
+  return result;
+}
+
+template <Dynamics D>
+auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std::vector<Phase>& phases,
+                                const SimulationOptions& options) const -> Result {
+  if (k == 0) return run(phases, options);
+  options.validate();
+  if (!(k < phases.size() && k < previous.phase_starts.size())) {
+    throw InputError("cannot restart at phase " + std::to_string(k + 1) + ": the previous run has " +
+                         std::to_string(previous.phase_starts.size()) + " phase starts and there are " +
+                         std::to_string(phases.size()) + " phases",
+                     "restart at a phase that both runs reach");
+  }
+  const auto first = [](const auto& items, std::size_t n) {
+    return std::decay_t<decltype(items)>(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  const std::size_t start_event = previous.phase_event[k];
+  Result result;
+  result.samples = first(previous.samples, previous.phase_sample[k]);
+  result.events = first(previous.events, start_event);
+  result.phase_starts = first(previous.phase_starts, k);
+  result.phase_sample = first(previous.phase_sample, k);
+  result.phase_event = first(previous.phase_event, k);
+  result.phase_names = first(previous.phase_names, k);
+  result.phase_evaluations = first(previous.phase_evaluations, k);
+  Run run;
+  std::size_t current = 0;
+  replay(phases, 0, run, [&] { begin_phase(phases, 0, run); });
+  for (std::size_t e = 0; e < start_event; ++e) {
+    const auto& record = previous.events[e];
+    run.x = record.before.state;
+    run.t = record.before.variables.time;
+    if (record.source.interrupt) {
+      replay(phases, current, run, [&] { begin_interrupt(phases, current, record.source, run); });
+    } else {
+      current = record.source.phase;
+      replay(phases, current, run, [&] { begin_phase(phases, current, run); });
+    }
+  }
+  run.x = previous.events[start_event].before.state;
+  run.t = previous.events[start_event].before.variables.time;
+  fly(phases, k, options, result, run);
+  return result;
+}
+
+/// Applies an event's `input` (a phase's, or an interrupt's changes) at `run`'s point, with
+/// `end` the criterion of the phase's end (for piecewise-linear steering).
+template <Dynamics D>
+void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& run, bool first) const {
+  if (first) {
+    if (!input.stage)
+      throw InputError("the first phase gives no stage", "give the first phase a Stage (masses, engines)");
+    run.x = dynamics_.initial_state(T(input.stage->structure_mass + input.stage->propellant_mass));
+  }
+  // The variables at the end of what went before, from which the new data carry on.
+  const FlightVariables<T> previous = first ? FlightVariables<T>{} : variables(run.active, run.t, run.x);
+  apply_phase_input(input, end, run.active, run.leg, run.t, run.x, first, previous.propellant_consumed,
+                    D::steers_attitude, D::has_guidance);
+  run.x = dynamics_.at_event(run.x);
+  if constexpr (D::steers_attitude) {
+    FlightVariables<T> start;
+    dynamics_.variables_before_attitude(run.active, run.t, run.x, start);
+    resolve_steering(input, end, run.active, start, {previous.roll, previous.yaw, previous.pitch});
+  }
+}
+
+/// Flies phases `k` on from `run` (the data of phase k - 1 in force at its end).
+template <Dynamics D>
+void PhaseEngine<D>::fly(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options,
+                         Result& result, Run& run) const {
+  for (; k < phases.size(); ++k) {
+    ErrorLocation where;
+    where.phase = phase_name(phases, k);
+    try {
+      start_phase(phases, k, result, run);
+      if (!fly_phase(phases, k, options, run, result)) {
+        std::ostringstream reason;
+        reason << "altitude " << result.samples.back().variables.altitude << " m left the bounds ["
+               << options.min_altitude << ", " << options.max_altitude << "] m in phase " << where.phase
+               << " at t = " << run.t << " s";
+        result.termination = reason.str();
+        break;
+      }
+    } catch (Error& error) {
+      if (!error.where().time) where.time = to_double(run.t);
+      where.event = describe(phases[k].end.variable, phases[k].end.value);
+      error.locate(where);
+      throw;
+    }
+  }
+  result.final = result.samples.back();
+}
+
+/// Records the start event of phase `k` (its minus and plus sides) and begins the phase.
+template <Dynamics D>
+void PhaseEngine<D>::start_phase(const std::vector<Phase>& phases, std::size_t k, Result& result, Run& run) const {
+  const bool first = k == 0;
+  Sample before;
+  if (!first) before = sample(run.active, run.t, run.x);
+  begin_phase(phases, k, run);
+  const Sample after = sample(run.active, run.t, run.x);
+  if (first) result.samples.push_back(after);
+  result.phase_event.push_back(result.events.size());
+  if (!first) result.events.push_back({phase_name(phases, k), {k}, before, after});
+  result.phase_starts.push_back(after);
+  result.phase_sample.push_back(result.samples.size());
+  result.phase_names.push_back(phase_name(phases, k));
+  result.phase_evaluations.push_back(0);
+}
+
+/// Applies phase `k`'s input, cancels the secondary events of the phase before and arms the
+/// phase's interrupts.
+template <Dynamics D>
+void PhaseEngine<D>::begin_phase(const std::vector<Phase>& phases, std::size_t k, Run& run) const {
+  const Phase& input = phases[k];
+  apply(input, input.end, run, k == 0);
+  std::erase_if(run.armed, [&](const ArmedEvent& a) { return interrupt(phases, a).kind == EventKind::secondary; });
+  for (std::size_t i = 0; i < input.interrupts.size(); ++i) {
+    run.armed.push_back({k, i, 0, &validated_interrupt(input.interrupts[i], run.t)});
+    run.active.computes_load_rate = run.active.computes_load_rate || is_load_rate<T>(input.interrupts[i].variable);
+  }
+}
+
+/// Applies the interrupt `source` in phase `k` and updates the armed events: a secondary event
+/// cancels itself and the phase's secondary events listed before it; a roving event moves to
+/// its next value or, after its last, is done.
+template <Dynamics D>
+void PhaseEngine<D>::begin_interrupt(const std::vector<Phase>& phases, std::size_t k, const EventSource& source,
+                                     Run& run) const {
+  const InterruptEvent<T, models>& event = phases[source.phase].interrupts[*source.interrupt];
+  const auto is_source = [&](const ArmedEvent& a) { return a.phase == source.phase && a.index == *source.interrupt; };
+  if (event.kind == EventKind::secondary) {
+    std::erase_if(run.armed, [&](const ArmedEvent& a) {
+      return a.phase == source.phase && a.index <= *source.interrupt &&
+             interrupt(phases, a).kind == EventKind::secondary;
+    });
+  } else {
+    const auto armed = std::find_if(run.armed.begin(), run.armed.end(), is_source);
+    if (armed == run.armed.end()) {
+      throw InputError("the interrupt '" + event.name + "' is not armed here",
+                       "restart a run only from a run of the same phases");
+    }
+    if (++armed->next == event.values.size()) run.armed.erase(armed);
+  }
+  apply(event.changes, phases[k].end, run, false);
+}
+
+/// Runs `begin` (an event's changes) in a replay, locating its errors in phase `k`.
+template <Dynamics D>
+template <class Begin>
+void PhaseEngine<D>::replay(const std::vector<Phase>& phases, std::size_t k, Run& run, const Begin& begin) const {
+  try {
+    begin();
+  } catch (Error& error) {
+    ErrorLocation where;
+    where.phase = phase_name(phases, k);
+    where.time = to_double(run.t);
+    error.locate(where);
+    throw;
+  }
+}
+
+/// Records interrupt `armed` (an index into `run.armed`) firing at the current point, whose
+/// minus side is `before`.
+template <Dynamics D>
+void PhaseEngine<D>::fire_interrupt(const std::vector<Phase>& phases, std::size_t k, std::size_t armed, Run& run,
+                                    Result& result, Sample before) const {
+  const ArmedEvent a = run.armed[armed];
+  const InterruptEvent<T, models>& event = interrupt(phases, a);
+  const EventSource source{a.phase, a.index, a.next};
+  try {
+    begin_interrupt(phases, k, source, run);
+  } catch (Error& error) {
+    ErrorLocation where;
+    where.event = event.name + " (" + describe(event.variable, event.values[a.next]) + ")";
+    error.locate(where);
+    throw;
+  }
+  result.events.push_back({event.name, source, std::move(before), sample(run.active, run.t, run.x)});
+}
+
+/// Updates the armed events' distances at `now`, and fires those that are met (within the
+/// tolerance) there, in the order they were armed; leaves `now` at the last one's plus side.
+template <Dynamics D>
+void PhaseEngine<D>::fire_met_interrupts(const std::vector<Phase>& phases, std::size_t k,
+                                         const SimulationOptions& options, Run& run, Result& result,
+                                         FlightVariables<T>& now) const {
+  using std::abs;
+  while (true) {
+    std::size_t met = run.armed.size();
+    for (std::size_t i = 0; i < run.armed.size(); ++i) {
+      ArmedEvent& a = run.armed[i];
+      a.distance = now.*a.criterion->field - value(phases, a);
+      if (met == run.armed.size() && abs(a.distance) <= T(options.event_tolerance)) met = i;
+    }
+    if (met == run.armed.size()) return;
+    fire_interrupt(phases, k, met, run, result, {now, run.x});
+    now = variables(run.active, run.t, run.x);
+  }
+}
+
+/// Integrates phase `k` until its end criterion is met, firing the interrupts met on the way;
+/// leaves `run` at the end event. Returns false when a step ends outside the altitude bounds.
+template <Dynamics D>
+bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options,
+                               Run& run, Result& result) const {
+  using std::abs;
+  const EndCriterion<T>& end = phases[k].end;
+  const FlightVariableInfo<T>& criterion = find_flight_variable<T>(end.variable);
+  FlightVariables<T> now = variables(run.active, run.t, run.x);
+  fire_met_interrupts(phases, k, options, run, result, now);
+  T g = now.*criterion.field - end.value;
+  if (abs(g) <= T(options.event_tolerance)) return true;
+  if (is_time(criterion.field) && g > T(0)) {
+    std::ostringstream problem;
+    problem << "the phase ends at " << criterion.name << " = " << end.value << " s, which has already passed ("
+            << criterion.name << " is " << end.value + g << " s at its start)";
+    throw InputError(problem.str(), "give an end time later than the phase's start");
+  }
+  std::size_t steps = 0;
+  while (true) {
+    // The criteria this leg watches: the phase's end, then the armed interrupts.
+    run.criteria.clear();
+    run.criteria.push_back({criterion.field, end.value, g});
+    for (const ArmedEvent& a : run.armed)
+      run.criteria.push_back({a.criterion->field, value(phases, a), a.distance});
+    Leg<D> leg{dynamics_, run.active, run.criteria, options, result.samples, result.phase_evaluations.back(),
+               steps,     run.t,      run.x};
+    // The integrator in force flies to the next event, statically typed within.
+    const LegEnd event =
+        visit_model([&](const auto& integrator) { return fly_leg(leg, integrator, run.leg.step); }, run.leg.integrator);
+    if (!event) return false;
+    if (*event == 0) return true;
+    fire_interrupt(phases, k, *event - 1, run, result, Sample(result.samples.back()));
+    now = variables(run.active, run.t, run.x);
+    fire_met_interrupts(phases, k, options, run, result, now);
+    g = now.*criterion.field - end.value;
+    if (abs(g) <= T(options.event_tolerance)) return true;
+  }
+}
+
+}  // namespace post

@@ -1,0 +1,305 @@
+#pragma once
+/// \file
+/// \brief Applying a phase's input at its event to the data in force (POST's carry-over rule:
+/// only what is given changes): the vehicle, jettison and propellant accounting (seed eqs. 5-10),
+/// the options, the time references and the steering channels. Pure functions of the input and
+/// the data; the variables they need at the event are passed in.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "post/core/error.hpp"
+#include "post/core/one_of.hpp"
+#include "post/core/scalar.hpp"
+#include "post/dynamics/phase_data.hpp"
+#include "post/trajectory/phase.hpp"
+#include "post/trajectory/phase_validation.hpp"
+#include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/rocket_engine.hpp"
+
+namespace post {
+
+/// \brief What the phase engine keeps in force besides the dynamics' data: the integrator and the
+/// fixed step.
+template <Scalar T, class Models>
+struct LegSettings {
+  typename Models::integrator integrator{};
+  T step = T(1);  ///< s
+};
+
+namespace detail {
+
+/// Validates the stage's engines and sums the rockets' thrust terms.
+template <Scalar T, class Models>
+void set_engines(PhaseData<T, Models>& active) {
+  const auto& engines = active.stage.engines;
+  if (engines.size() > 15) {
+    throw InputError("the stage has " + std::to_string(engines.size()) + " engines",
+                     "give at most 15 engines per phase, as POST allows");
+  }
+  active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
+  active.rocket_mass_flow = T(0);
+  active.air_breathing_count = 0;
+  if constexpr (Models::has_engines) {
+    for (std::size_t e = 0; e < engines.size(); ++e) {
+      visit_model(
+          [&](const auto& engine) {
+            const Vector3<Body, T> u = engine.validate().direction();
+            active.thrust_direction[e] = u;
+            if constexpr (std::same_as<std::decay_t<decltype(engine)>, RocketEngine<T>>) {
+              active.rocket_vacuum_thrust += u * engine.vacuum_thrust;
+              active.rocket_exit_area += u * engine.exit_area;
+              active.rocket_mass_flow += engine.mass_flow(T(1));
+            } else {
+              active.air_breathing[active.air_breathing_count++] = e;
+            }
+          },
+          engines[e]);
+    }
+  }
+}
+
+/// The counted engines' share of the flow; constant between events when it is 1 or all are rockets.
+template <Scalar T, class Models>
+T counted_fraction(const PhaseData<T, Models>& active) {
+  if (!active.propellant_engines) return T(1);
+  const auto& engines = active.stage.engines;
+  std::vector<bool> counted(engines.size(), false);
+  for (const std::size_t e : *active.propellant_engines) {
+    if (e >= engines.size()) {
+      throw InputError("the propellant accounting counts engine " + std::to_string(e) + " of a stage with " +
+                           std::to_string(engines.size()) + " engines",
+                       "give engine indices from 0 for the stage in force");
+    }
+    counted[e] = true;
+  }
+  T total{}, share{};
+  bool all = true;
+  for (std::size_t e = 0; e < engines.size(); ++e) {
+    all = all && counted[e];
+    if (const auto* rocket = model_if<RocketEngine<T>>(engines[e])) {
+      total += rocket->mass_flow(T(1));
+      if (counted[e]) share += rocket->mass_flow(T(1));
+    } else if (!std::all_of(counted.begin(), counted.end(), [](bool c) { return c; })) {
+      throw InputError("the propellant accounting counts only some engines of a stage with air-breathing engines",
+                       "count all engines, or only rocket engines in a stage without turbojets and ramjets");
+    }
+  }
+  if (all || total == T(0)) return T(1);
+  return share / total;
+}
+
+/// The stage, engines, heating, jettison and propellant accounting of `input` (seed eqs. 5-10),
+/// with `consumed` the propellant consumed before the event (kg).
+template <Scalar T, class Models, class State>
+void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& active, State& x, bool first,
+                   const T& consumed) {
+  using std::isfinite;
+  if (input.stage && !(input.stage->structure_mass >= T(0) && input.stage->propellant_mass >= T(0) &&
+                       isfinite(input.stage->structure_mass) && isfinite(input.stage->propellant_mass))) {
+    throw InputError("the stage's structure and propellant masses are not both finite and non-negative",
+                     "give masses in kg >= 0");
+  }
+  const bool keeps_mass = input.stage && input.staging == Staging::keep_mass;
+  if (keeps_mass && first) {
+    throw InputError("the first phase's stage keeps the mass, but there is none yet", "stage by replacing");
+  }
+  if (input.stage) {
+    active.stage = *input.stage;
+    if (keeps_mass) {
+      active.stage.structure_mass = x.mass;  // the propellant is taken from it below
+    } else {
+      x.mass = active.stage.structure_mass + active.stage.propellant_mass;
+    }
+  }
+  if (input.engines) active.stage.engines = *input.engines;
+  if (input.heating) {
+    active.heating = input.heating->validate();
+    active.heats = active.heating.heats();
+    active.heating_needs_angles = std::any_of(kAngleFields<T>.begin(), kAngleFields<T>.end(),
+                                              [&](auto field) { return active.heating.uses(field); });
+  }
+  const auto* coefficients =
+      active.stage.aerodynamics ? model_if<CoefficientAerodynamics<T>>(*active.stage.aerodynamics) : nullptr;
+  const auto uses = [&](FlightVariable<T> field) { return coefficients && coefficients->uses(field); };
+  active.aerodynamics_need_angles = std::any_of(kAngleFields<T>.begin(), kAngleFields<T>.end(), uses);
+  active.aerodynamics_need_wind_angles =
+      uses(&FlightVariables<T>::sideslip_angle) || uses(&FlightVariables<T>::bank_angle);
+  if (input.jettison_mass && input.jettison_mass_fraction) {
+    throw InputError("the phase gives both a jettison mass and a jettison mass-fraction table", "give one of them");
+  }
+  std::optional<T> dropped = input.jettison_mass;
+  if (input.jettison_mass_fraction) {
+    const T initial = active.stage.propellant_mass;
+    const T lambda = (*input.jettison_mass_fraction)(initial);
+    if (!(T(0) < lambda && lambda <= T(1))) {
+      std::ostringstream problem;
+      problem << "the stage mass fraction " << lambda << " at the stage's initial propellant " << initial
+              << " kg is not in (0, 1]";
+      throw InputError(problem.str(), "give mass fractions propellant / (propellant + structure) in (0, 1]");
+    }
+    dropped = initial * (T(1) / lambda - T(1));  // seed eq. 10
+  }
+  if (dropped) {
+    if (!(T(0) <= *dropped && *dropped < active.stage.structure_mass)) {
+      std::ostringstream problem;
+      problem << "the jettison mass " << *dropped << " kg is not between 0 and the structure's "
+              << active.stage.structure_mass << " kg";
+      throw InputError(problem.str(), "jettison part of the structure, or give a new stage");
+    }
+    active.stage.structure_mass -= *dropped;
+    x.mass -= *dropped;
+  }
+  if (keeps_mass) {
+    if (!(active.stage.propellant_mass < active.stage.structure_mass)) {
+      std::ostringstream problem;
+      problem << "the stage's propellant of " << active.stage.propellant_mass
+              << " kg is not less than the vehicle's mass of " << active.stage.structure_mass
+              << " kg after the jettison";
+      throw InputError(problem.str(), "load less propellant, or jettison less");
+    }
+    active.stage.structure_mass -= active.stage.propellant_mass;
+  }
+  if (!(T(0) < x.mass)) throw InputError("the vehicle's mass is not positive", "give positive stage masses");
+  set_engines(active);
+  if (input.propellant_engines) active.propellant_engines = *input.propellant_engines;
+  active.consumed_at_event = input.propellant_consumed ? *input.propellant_consumed : consumed;
+  if (!isfinite(active.consumed_at_event))
+    throw InputError("the initial propellant consumed is not finite", "give it in kg");
+  active.mass_at_event = x.mass;
+  active.consumed_fraction = counted_fraction(active);
+}
+
+}  // namespace detail
+
+/// \brief Applies an event's `input` (a phase's, or an interrupt's changes) at time `t` (s) to
+/// the data in force `active` and `leg` and to the state `x` (its mass), with `end` the criterion
+/// of the phase's end and `consumed` the propellant consumed before the event (kg). The first
+/// phase's state must already be the initial state with its stage's mass. The steering channels
+/// are resolved afterwards, by `resolve_steering`, once the variables after these changes are
+/// known. `steers_attitude` and `has_guidance` say what the dynamics can do.
+template <Scalar T, class Models, class State>
+void apply_phase_input(const PhaseInput<T, Models>& input, const EndCriterion<T>& end, PhaseData<T, Models>& active,
+                       LegSettings<T, Models>& leg, const T& t, State& x, bool first, const T& consumed,
+                       bool steers_attitude, bool has_guidance) {
+  using std::isfinite;
+  if (first && !input.stage) {
+    throw InputError("the first phase gives no stage", "give the first phase a Stage (masses, engines)");
+  }
+  if (!isfinite(end.value)) {
+    throw InputError("the end value of " + end.variable + " is not finite", "give a finite end value");
+  }
+  active.computes_load_rate = active.computes_load_rate || is_load_rate<T>(end.variable);
+  detail::apply_vehicle(input, active, x, first, consumed);
+  if (input.step) {
+    if (!(T(0) < *input.step)) throw InputError("the integration step is not positive", "give a step in s > 0");
+    leg.step = *input.step;
+  }
+  if (input.max_acceleration) {
+    if (std::isnan(to_double(*input.max_acceleration))) {
+      throw InputError("the acceleration limit is NaN", "give a limit in m/s^2, or 0 for none");
+    }
+    active.max_acceleration = *input.max_acceleration;
+  }
+  require_steering_supported(input, steers_attitude, has_guidance);
+  if (input.attitude) active.attitude = *input.attitude;
+  if (input.acceleration_steering) {
+    if (input.acceleration_steering->unknowns.empty() && input.acceleration_steering->equations.empty()) {
+      active.acceleration_steering.reset();
+    } else {
+      active.acceleration_steering = input.acceleration_steering->validate();
+      for (std::size_t i = 0; i < active.acceleration_steering->equations.size(); ++i) {
+        active.steering_equation_fields[i] =
+            find_flight_variable<T>(active.acceleration_steering->equations[i].variable).field;
+      }
+    }
+  }
+  if (input.guidance) active.guidance_mode = *input.guidance;
+  if (active.guidance_mode != 0 && active.acceleration_steering) {
+    throw InputError("both the user guidance and generalized acceleration steering would steer the phase",
+                     "turn one of them off (guidance = 0, or an empty AccelerationSteering)");
+  }
+  if (input.constraint) active.constraint = *input.constraint;
+  if (input.integrator) {
+    visit_model(
+        [](const auto& integrator) {
+          if constexpr (requires { integrator.control; }) integrator.control.validate();
+        },
+        *input.integrator);
+    leg.integrator = *input.integrator;
+  }
+  active.event_time = t;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (const auto& change = input.time_references[i]) {
+      const T value = change->value.value_or(active.time_reference(i, t));
+      const T rate = change->rate.value_or(active.time_reference_rate[i]);
+      if (!(isfinite(value) && isfinite(rate))) {
+        throw InputError("time reference " + std::to_string(i + 1) + " is given a value or rate that is not finite",
+                         "give finite values in s and rates in s/s");
+      }
+      active.time_reference_base[i] = value;
+      active.time_reference_rate[i] = rate;
+      active.time_reference_since[i] = t;
+    }
+  }
+}
+
+/// \brief Resolves the three steering channels at the event: a given law replaces the channel's,
+/// and every law carries on from the angles `carried` (roll, yaw, pitch) at the event. `start`
+/// holds the variables before the attitude just after the event (`Dynamics::variables_before_attitude`).
+template <Scalar T, class Models>
+void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>& end, PhaseData<T, Models>& active,
+                      const FlightVariables<T>& start, const std::array<T, 3>& carried) {
+  using Law = typename PhaseInput<T, Models>::Law;
+  const std::optional<Law>* given[3] = {&input.roll, &input.yaw, &input.pitch};
+  active.steering_needs_angles = active.feedback_after_attitude = false;
+  for (int c = 0; c < 3; ++c) {
+    auto& channel = active.channel[c];
+    if (*given[c]) visit_model([&](const auto& law) { channel.law = law; }, **given[c]);
+    channel.start_angle = carried[c];
+    channel.zero = false;
+    if (const auto* p = model_if<SteeringPolynomial<T>>(channel.law)) {
+      channel.argument = steering_argument<T>(p->variable, "steering by");
+      // c0 given, or chosen so that the angle is continuous across the event.
+      channel.start_angle = *given[c] && p->c0 ? *p->c0 : carried[c] - p->angle(T(0), start.*channel.argument);
+      channel.zero = channel.start_angle == T(0) && p->coefficients == std::array<T, 3>{};
+    } else if (const auto* table = model_if<SteeringTable<T>>(channel.law)) {
+      channel.argument = steering_argument<T>(table->variable, "steering by");
+    } else if (const auto* f = model_if<SteeringFeedback<T>>(channel.law)) {
+      f->validate();
+      channel.feedback = {steering_argument<T>(f->nominal_variable, "a nominal steering profile in"),
+                          find_flight_variable<T>(f->variable).field,
+                          steering_argument<T>(f->desired_variable, "a desired feedback profile in"),
+                          f->rate_variable.empty() ? nullptr : find_flight_variable<T>(f->rate_variable).field};
+      for (const std::size_t k : {1, 3}) {
+        if (channel.feedback[k] && !find_flight_variable<T>(k == 1 ? f->variable : f->rate_variable).before_attitude) {
+          active.feedback_after_attitude = true;
+        }
+      }
+      for (const auto field : channel.feedback) {
+        active.steering_needs_angles = active.steering_needs_angles || (field && needs_angles<T>(field));
+        active.computes_load_rate = active.computes_load_rate || field == &FlightVariables<T>::sensed_acceleration_rate;
+      }
+      channel.argument = channel.feedback[0];
+    } else if (const auto* to_event = model_if<SteeringToEvent<T>>(channel.law)) {
+      channel.argument = steering_argument<T>(end.variable, "a piecewise-linear steering law ending on");
+      channel.start_argument = start.*channel.argument;
+      if (end.value == channel.start_argument) {
+        std::ostringstream problem;
+        problem << "a piecewise-linear steering law ends where it starts (" << end.variable << " = " << end.value
+                << " at the phase's start)";
+        throw InputError(problem.str(), "give the phase an end event that lies ahead");
+      }
+      channel.slope = (to_event->target - channel.start_angle) / (end.value - channel.start_argument);
+    }
+    active.steering_needs_angles = active.steering_needs_angles || needs_angles<T>(channel.argument);
+  }
+}
+
+}  // namespace post

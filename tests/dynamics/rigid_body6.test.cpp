@@ -1,0 +1,149 @@
+// The rigid-body skeleton of 6DOF flown by the phase engine: torque-free rotation keeps its
+// kinetic energy and its inertial angular momentum (conservation laws), an axisymmetric body's
+// rates precess at Euler's rate (the analytic solution), and with no moments the translation is
+// 3DOF's, through the same phases, events and integrators.
+
+#include <post/core/euler.hpp>
+#include <post/planet/no_atmosphere.hpp>
+#include <post/planet/point_mass_gravity.hpp>
+#include <post/planet/presets.hpp>
+#include <post/trajectory.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+namespace {
+
+using Rigid = post::RigidBodySimulator<post::NoAtmosphere<>, post::PointMassGravity<>>;
+using Steered = post::Simulator<post::NoAtmosphere<>, post::PointMassGravity<>>;
+
+static_assert(post::Dynamics<Rigid::dynamics_type>);
+static_assert(post::Dynamics<Steered::dynamics_type>);
+static_assert(post::FlightState<post::State6<long double>>);
+static_assert(!Rigid::dynamics_type::steers_attitude && Steered::dynamics_type::steers_attitude);
+
+/// A planet whose gravity is negligible (mu = 1 m^3/s^2) and which does not turn.
+post::Planet<double> free_space() {
+  return {"free space", 6.4e6, 6.4e6, 1.0, 0, 0, 0, 0};
+}
+
+const post::LaunchSite<> kSite{0.3, 1.0, 1.0e6, 0.5};
+
+Rigid free_body(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& rates) {
+  return Rigid(free_space(), post::NoAtmosphere<>(), kSite, post::PointMassGravity<>(1.0), post::NoWind<>(),
+               post::RigidBodyStart<>{inertia, {}, post::Vector3<post::Body>(rates)});
+}
+
+/// A 1 t body without engines.
+post::Stage<> inert() {
+  return {1000.0, 0.0, {}, std::nullopt};
+}
+
+post::StepControl tight(double tolerance) {
+  post::StepControl control;
+  control.relative_tolerance = control.absolute_tolerance = tolerance;
+  return control;
+}
+
+}  // namespace
+
+TEST_CASE("a torque-free rigid body keeps its energy and angular momentum through phases, events and integrators") {
+  // A body off its principal axes, turning mostly about its intermediate axis (the tumbling
+  // motion), flown by RK4, DOP853 and Adams, with repeating time events and an event on the
+  // inertial Euler yaw (the middle angle, which does not wrap), which moves with the attitude only.
+  Eigen::Matrix3d inertia;
+  inertia << 1200.0, -50.0, 30.0, -50.0, 2000.0, -20.0, 30.0, -20.0, 2600.0;
+  const Rigid body = free_body(inertia, {0.05, 0.6, -0.08});
+  post::PhaseInput<> rk4{.name = "rk4", .stage = inert(), .step = 0.002, .end = {"time", 25.0}};
+  rk4.interrupts.push_back({"every 5 s", post::EventKind::roving, "time", post::repeating_values(5.0, 5.0, 4), {}});
+  post::PhaseInput<> dop853{
+      .name = "dop853", .integrator = post::AdaptiveIntegration<post::Dop853>{tight(1e-13)}, .end = {"time", 60.0}};
+  dop853.interrupts.push_back({"yaw up", post::EventKind::secondary, "yaw", {0.5}, {}});
+  const post::PhaseInput<> adams{
+      .name = "adams", .integrator = post::AdamsIntegration{tight(1e-13)}, .end = {"time", 100.0}};
+  const auto result = body.run({rk4, dop853, adams});
+
+  const auto& dynamics = body.dynamics();
+  const auto& start = result.samples.front().state;
+  const double energy = dynamics.rotational_energy(start);
+  const auto momentum = dynamics.angular_momentum(start);
+  const auto check = [&](const post::State6<>& x) {
+    CHECK(std::abs(dynamics.rotational_energy(x) - energy) <= 1e-10 * energy);
+    CHECK((dynamics.angular_momentum(x) - momentum).norm() <= 1e-10 * momentum.norm());
+    CHECK(std::abs(x.attitude.norm() - 1.0) < 1e-10);
+  };
+  std::vector<std::string> names;
+  for (const auto& e : result.events) {
+    names.push_back(e.name);
+    check(e.before.state);
+    check(e.after.state);
+  }
+  check(result.final.state);
+  CHECK(result.final.variables.time == doctest::Approx(100.0));
+  CHECK(std::count(names.begin(), names.end(), "every 5 s") == 4);
+  REQUIRE(std::count(names.begin(), names.end(), "yaw up") == 1);
+  const auto yaw_up =
+      std::find_if(result.events.begin(), result.events.end(), [](const auto& e) { return e.name == "yaw up"; });
+  CHECK(yaw_up->before.variables.yaw == doctest::Approx(0.5).epsilon(1e-8));
+  CHECK(yaw_up->before.variables.time > 25.0);
+  // The rates moved: this was a rotation, not a body at rest.
+  CHECK((result.final.state.body_rates - start.body_rates).norm() > 0.1);
+}
+
+TEST_CASE("an axisymmetric body's rates precess at Euler's rate (I3 - I1) / I1 omega_3") {
+  // I = diag(I1, I1, I3): omega_3 is constant and (omega_1, omega_2) turns at lambda =
+  // (I3 - I1) / I1 omega_3, so omega(t) = (w cos(lambda t), w sin(lambda t), omega_3).
+  const double i1 = 100.0, i3 = 250.0, w = 0.3, w3 = 1.0;
+  const Rigid body = free_body(Eigen::Vector3d(i1, i1, i3).asDiagonal(), {w, 0.0, w3});
+  const double lambda = (i3 - i1) / i1 * w3;
+  const auto result = body.run({{.name = "spin", .stage = inert(), .step = 0.001, .end = {"time", 20.0}}});
+  for (const auto& s : result.samples) {
+    const double t = s.variables.time;
+    const Eigen::Vector3d expected(w * std::cos(lambda * t), w * std::sin(lambda * t), w3);
+    CHECK((s.state.body_rates.components() - expected).norm() < 1e-10);
+  }
+}
+
+TEST_CASE("with no moments the 6DOF translation is 3DOF's: a burn at a fixed inertial attitude") {
+  // The 3DOF vehicle holds pitch 0.3 rad from the launch frame; the rigid body starts at that
+  // attitude without rates, so it holds it too. Same Earth, engine, steps and event.
+  const double pitch = 0.3;
+  const auto earth = post::planets::spherical_earth();
+  const post::LaunchSite<> pad{0.5, -1.4, 0.0, 1.57};
+  const auto q_body_launch = post::Quaternion<post::Body, post::Launch>::from_rotation(
+      post::rotation_from_euler<post::RollYawPitch, post::Body, post::Launch>(post::EulerAngles<>{0.0, 0.0, pitch}));
+  const Rigid rigid(earth, post::NoAtmosphere<>(), pad, post::PointMassGravity<>(earth.gravitational_parameter),
+                    post::NoWind<>(), post::RigidBodyStart<>{Eigen::Matrix3d::Identity() * 1e5, q_body_launch, {}});
+  const Steered steered(earth, post::NoAtmosphere<>(), pad, post::PointMassGravity<>(earth.gravitational_parameter));
+  const post::Stage<> rocket{2.0e4, 8.0e4, {post::RocketEngine<>{2.0e6, 300.0, 1.0}}, std::nullopt};
+  const auto three = steered.run({{.name = "burn",
+                                   .stage = rocket,
+                                   .pitch = post::SteeringPolynomial<>{pitch, {}},
+                                   .step = 0.5,
+                                   .end = {"propellant_mass", 1.0e4}}});
+  const auto six = rigid.run({{.name = "burn", .stage = rocket, .step = 0.5, .end = {"propellant_mass", 1.0e4}}});
+  REQUIRE(three.samples.size() == six.samples.size());
+  for (std::size_t i = 0; i < three.samples.size(); ++i) {
+    const auto& a = three.samples[i];
+    const auto& b = six.samples[i];
+    CHECK((a.state.position - b.state.position).norm() < 1e-12 * a.state.position.norm());
+    CHECK((a.state.velocity - b.state.velocity).norm() < 1e-12 * a.state.velocity.norm() + 1e-12);
+    CHECK(a.state.mass == b.state.mass);
+    CHECK(b.variables.pitch == doctest::Approx(pitch).epsilon(1e-12));
+  }
+  CHECK(six.final.variables.time == doctest::Approx(three.final.variables.time).epsilon(1e-12));
+}
+
+TEST_CASE("rigid-body phases give no steering, and the inertia must be a positive-definite tensor") {
+  const Rigid body = free_body(Eigen::Matrix3d::Identity(), {0.0, 0.0, 0.1});
+  const post::PhaseInput<> steered{
+      .name = "steered", .stage = inert(), .pitch = post::SteeringPolynomial<>{0.1, {}}, .end = {"time", 1.0}};
+  CHECK_THROWS_WITH_AS(body.run({steered}), doctest::Contains("integrate the attitude"), post::InputError);
+  Eigen::Matrix3d indefinite = Eigen::Matrix3d::Identity();
+  indefinite(2, 2) = -1.0;
+  CHECK_THROWS_WITH_AS(free_body(indefinite, {0.0, 0.0, 0.1}), doctest::Contains("positive definite"),
+                       post::InputError);
+}
