@@ -5,7 +5,7 @@ find_package(benchmark QUIET)
 add_executable(planet_ratios planet_ratios.cpp)
 target_link_libraries(planet_ratios PRIVATE post::post post_project_options)
 
-add_executable(simulator_ratios simulator_ratios.cpp)
+add_executable(simulator_ratios simulator_ratios/main.cpp simulator_ratios/composed.cpp simulator_ratios/hand_written.cpp)
 target_link_libraries(simulator_ratios PRIVATE post::post post_project_options)
 
 # The optimizer on Example 1; NLopt's SLSQP (Debian libnlopt-cxx-dev) is its peer when found.

@@ -62,3 +62,23 @@ foreach(document IN LISTS post_documents)
 endforeach()
 add_library(post_doc_snippets OBJECT ${snippet_sources})
 target_link_libraries(post_doc_snippets PRIVATE post::post)
+
+# Code that must not compile (a model set, a frame, a concept refusing what is wrong): each file in
+# compile_fail/ builds on demand twice, as it is (which must fail with the diagnostic its
+# "// expect:" line names) and with POST_SHOULD_COMPILE (the valid twin, which must build), so a
+# typo cannot pass for the refusal.
+file(GLOB post_compile_fail_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(source IN LISTS post_compile_fail_sources)
+  get_filename_component(stem ${source} NAME_WE)
+  file(STRINGS ${source} expect REGEX "^// expect: ")
+  string(REGEX REPLACE "^// expect: " "" expect "${expect}")
+  foreach(variant IN ITEMS fails compiles)
+    add_library(compile_fail_${stem}_${variant} OBJECT EXCLUDE_FROM_ALL ${source})
+    target_link_libraries(compile_fail_${stem}_${variant} PRIVATE post::post post_project_options)
+    add_test(NAME compile_fail_${stem}_${variant}
+      COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_${stem}_${variant})
+    set_tests_properties(compile_fail_${stem}_${variant} PROPERTIES RESOURCE_LOCK post_build_tree)
+  endforeach()
+  target_compile_definitions(compile_fail_${stem}_compiles PRIVATE POST_SHOULD_COMPILE)
+  set_tests_properties(compile_fail_${stem}_fails PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+endforeach()

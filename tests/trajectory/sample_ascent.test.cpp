@@ -2,6 +2,7 @@
 
 #include <post/core/units.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -120,4 +121,54 @@ TEST_CASE("a rerun from a phase's start equals the full run to the last bit") {
   CHECK(restarted.final.variables.time == full.final.variables.time);
   CHECK(!(full.final.state.position == flight().final.state.position));
   CHECK_THROWS_AS(simulator.rerun_from(flight(), 11, phases), post::InputError);
+}
+
+TEST_CASE("the sample ascent in long double agrees with double to 1e-9 at burnout") {
+  // The same inputs, every operation of the simulator in long double: the double run's rounding
+  // (about 1e-16 per step over some 200 steps and ten event iterations) is the difference.
+  const auto wide = sample_ascent::simulator<long double>().run(sample_ascent::phases<long double>());
+  const auto& narrow = flight().final;
+  const auto& burnout = wide.final;
+  const auto close = [](long double a, double b) {
+    return std::abs(static_cast<double>(a) - b) <= 1e-9 * std::max(1.0, std::abs(b));
+  };
+  CHECK(wide.samples.size() == flight().samples.size());
+  CHECK(wide.events.size() == flight().events.size());
+  CHECK(close(burnout.variables.time, narrow.variables.time));
+  CHECK(close(burnout.state.mass, narrow.state.mass));
+  for (int i = 0; i < 3; ++i) {
+    CAPTURE(i);
+    CHECK(close(burnout.state.position[i], narrow.state.position[i]));
+    CHECK(close(burnout.state.velocity[i], narrow.state.velocity[i]));
+  }
+  CHECK(close(burnout.variables.altitude, narrow.variables.altitude));
+  CHECK(close(burnout.variables.inertial_speed, narrow.variables.inertial_speed));
+  CHECK(close(burnout.variables.inertial_flight_path_angle, narrow.variables.inertial_flight_path_angle));
+  // Not the double run itself: the long double one carries more digits.
+  CHECK(burnout.state.position[0] != static_cast<long double>(narrow.state.position[0]));
+}
+
+TEST_CASE("the statically composed sample ascent flies the general simulator's trajectory to the bit") {
+  // The model set of the case alone (rockets, lift/drag tables, polynomial steering, RK4) leaves
+  // no dispatch in the equations; the arithmetic is the general simulator's.
+  const auto fixed = sample_ascent::simulator<double, sample_ascent::Models>().run(
+      sample_ascent::phases<double, sample_ascent::Models>());
+  REQUIRE(fixed.samples.size() == flight().samples.size());
+  for (std::size_t k = 0; k < fixed.samples.size(); ++k) {
+    const auto& a = fixed.samples[k];
+    const auto& b = flight().samples[k];
+    CAPTURE(k);
+    CHECK(a.state.position == b.state.position);
+    CHECK(a.state.velocity == b.state.velocity);
+    CHECK(a.state.mass == b.state.mass);
+    for (const auto& info : post::kFlightVariableInfo<>) {
+      CAPTURE(info.name);
+      if (std::isnan(b.variables.*info.field)) {
+        CHECK(std::isnan(a.variables.*info.field));
+      } else {
+        CHECK(a.variables.*info.field == b.variables.*info.field);
+      }
+    }
+  }
+  CHECK(fixed.events.size() == flight().events.size());
 }

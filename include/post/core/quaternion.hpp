@@ -116,10 +116,8 @@ class Quaternion {
   /// the body rates p, q, r): `dq/dt = 1/2 q ⊗ (0, omega)` (POST 6DOF attitude kinematics).
   Coefficients derivative(const Vector3<To, T>& omega) const {
     const T p = omega.x(), q = omega.y(), r = omega.z();
-    Coefficients rate;
-    rate << -q_[1] * p - q_[2] * q - q_[3] * r, q_[0] * p + q_[2] * r - q_[3] * q, q_[0] * q + q_[3] * p - q_[1] * r,
-        q_[0] * r + q_[1] * q - q_[2] * p;
-    return rate / T(2);
+    return Coefficients((-q_[1] * p - q_[2] * q - q_[3] * r) / T(2), (q_[0] * p + q_[2] * r - q_[3] * q) / T(2),
+                        (q_[0] * q + q_[3] * p - q_[1] * r) / T(2), (q_[0] * r + q_[1] * q - q_[2] * p) / T(2));
   }
 
   /// \brief `q_a_c = q_b_c ⊗ q_a_b`: the transformation `From_inner -> From -> To`.

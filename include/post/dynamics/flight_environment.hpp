@@ -73,23 +73,28 @@ class FlightEnvironment {
 
   /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
   /// time `t` (s) and state `x` under the phase data `active`, and returns the velocity relative
-  /// to the air (ECI); the latitude, longitude, ranges, flight-path angles and altitude rate only
-  /// `with_angles`, else 0.
+  /// to the air (ECI): all of them when `all`, else those the equations need and the groups the
+  /// phase's models read (`active.reads`).
   template <class Data, class State>
-  Vector3<Eci, T> variables_before_attitude(const Data& active, const T& t, const State& x, bool with_angles,
+  Vector3<Eci, T> variables_before_attitude(const Data& active, const T& t, const State& x, bool all,
                                             FlightVariables<T>& f) const {
     using std::atan2;
     const Vector3<Eci, T>& r = x.position;
     const Vector3<Eci, T>& v = x.velocity;
+    const auto& reads = active.reads;
     f.time = t;
     f.time_since_event = t - active.event_time;
-    f.time_reference_1 = active.time_reference(0, t);
-    f.time_reference_2 = active.time_reference(1, t);
-    f.time_reference_3 = active.time_reference(2, t);
+    if (all || reads.time_references) {
+      f.time_reference_1 = active.time_reference(0, t);
+      f.time_reference_2 = active.time_reference(1, t);
+      f.time_reference_3 = active.time_reference(2, t);
+    }
     f.mass = x.mass;
-    f.weight = x.mass * T(kStandardGravity);
-    f.propellant_mass = x.mass - active.stage.structure_mass;
-    f.propellant_consumed = active.consumed_at_event + (active.mass_at_event - x.mass) * active.consumed_fraction;
+    if (all || reads.masses) {
+      f.weight = x.mass * T(kStandardGravity);
+      f.propellant_mass = x.mass - active.stage.structure_mass;
+      f.propellant_consumed = active.consumed_at_event + (active.mass_at_event - x.mass) * active.consumed_fraction;
+    }
     f.altitude = ellipsoid_.radial_altitude(r);
     const AtmosphereState<T> air = atmosphere_(f.altitude);
     f.pressure = air.pressure;
@@ -99,10 +104,10 @@ class FlightEnvironment {
     const Vector3<Eci, T> v_air = atmosphere_velocity(r, v_relative, f.altitude);
     f.relative_speed = v_relative.norm();
     f.atmosphere_speed = std::same_as<W, NoWind<T>> ? f.relative_speed : v_air.norm();
-    f.inertial_speed = v.norm();
+    if (all || reads.inertial_speed) f.inertial_speed = v.norm();
     f.mach = air.speed_of_sound > T(0) ? f.atmosphere_speed / air.speed_of_sound : T(0);
     f.dynamic_pressure = T(0.5) * air.density * f.atmosphere_speed * f.atmosphere_speed;
-    if (with_angles) {
+    if (all || reads.angles) {
       const Vector3<Ecr, T> r_ecr = ecr_from_eci(planet_, t) * r;
       f.geocentric_latitude = Ellipsoid<T>::geocentric_latitude(r);
       f.longitude = atan2(r_ecr.y(), r_ecr.x());
@@ -112,17 +117,16 @@ class FlightEnvironment {
       f.inertial_flight_path_angle = atan2(dot(r, v), cross(r, v).norm());
       f.relative_flight_path_angle = atan2(dot(r, v_relative), cross(r, v_relative).norm());
       f.altitude_rate = dot(r, v) / r.norm();
-    } else {
-      f.geocentric_latitude = f.longitude = f.downrange = f.crossrange = f.inertial_flight_path_angle =
-          f.relative_flight_path_angle = f.altitude_rate = T(0);
     }
-    f.heat_load = x.heat_load;
-    f.heating_indicator = x.heating_indicator;
+    if (all || reads.heat_totals) {
+      f.heat_load = x.heat_load;
+      f.heating_indicator = x.heating_indicator;
+      f.tps_mass = active.heats ? active.heating.tps_mass(x.heat_load) : T(0);
+    }
     if (active.heats) {
       f.heat_rate = active.heating.heat_rate(f);
-      f.tps_mass = active.heating.tps_mass(x.heat_load);
-    } else {
-      f.heat_rate = f.tps_mass = T(0);
+    } else if (all) {
+      f.heat_rate = T(0);
     }
     return v_air;
   }

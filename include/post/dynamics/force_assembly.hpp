@@ -45,10 +45,12 @@ struct TranslationalRates {
 /// `full`, every other after-attitude variable but the attitude angles and the rates along the
 /// motion. The sideslip and bank are computed where a coefficient term needs them.
 template <Scalar T, class Environment, class Models, class State>
-TranslationalRates<T> assemble_forces(const Environment& environment, const PhaseData<T, Models>& active,
-                                      const State& x, const Vector3<Eci, T>& v_air,
-                                      const Rotation<Body, Eci, T>& C_body_eci, const std::optional<T>& throttle_given,
-                                      FlightVariables<T>& known, bool full) {
+[[gnu::always_inline]] inline TranslationalRates<T> assemble_forces(const Environment& environment,
+                                                                    const PhaseData<T, Models>& active, const State& x,
+                                                                    const Vector3<Eci, T>& v_air,
+                                                                    const Rotation<Body, Eci, T>& C_body_eci,
+                                                                    const std::optional<T>& throttle_given,
+                                                                    FlightVariables<T>& known, bool full) {
   using std::atan2;
   using std::hypot;
   const Vector3<Body, T> v_body = C_body_eci * v_air;

@@ -26,8 +26,9 @@ enum class GroundConstraint {
 /// `v` on `planet`: holddown `A_I = omega x V_I`; horizontal takeoff keeps the horizontal part of
 /// `a` and sets the radial one to `-(v_xG^2 + v_yG^2) / r`.
 template <Scalar T>
-void constrain(GroundConstraint constraint, const Planet<T>& planet, const Vector3<Eci, T>& r, const Vector3<Eci, T>& v,
-               Vector3<Eci, T>& a) {
+inline void constrain(GroundConstraint constraint, const Planet<T>& planet, const Vector3<Eci, T>& r,
+                      const Vector3<Eci, T>& v, Vector3<Eci, T>& a) {
+  if (constraint == GroundConstraint::none) return;
   if (constraint == GroundConstraint::vertical_holddown) {
     a = cross(planet_angular_velocity(planet), v);
   } else if (constraint == GroundConstraint::horizontal_takeoff) {

@@ -23,6 +23,19 @@
 
 namespace post {
 
+/// \brief The groups of the dictionary's variables before the attitude that an evaluation which
+/// does not fill the whole dictionary computes only where a model of the phase reads them (a
+/// steering law's argument, a coefficient term, an aeroheating table, a steering equation, user
+/// guidance). The rest of those variables (the time, the mass, the air data and speeds, the heat
+/// rate) the equations need anyway.
+struct DictionaryReads {
+  bool angles = false;           ///< latitude, longitude, ranges, flight-path angles, altitude rate
+  bool time_references = false;  ///< TIMRF1-3
+  bool masses = false;           ///< weight, propellant mass, propellant consumed
+  bool inertial_speed = false;
+  bool heat_totals = false;  ///< heat load, heating indicator, TPS mass
+};
+
 /// \brief The data in force between two events.
 /// \tparam Models the model set (vehicle/model_set.hpp)
 template <Scalar T, class Models>
@@ -52,12 +65,10 @@ struct PhaseData {
   T event_time{};        ///< s, the latest event
   /// The time references: each is base + rate (t - since).
   std::array<T, 3> time_reference_base{}, time_reference_rate{T(1), T(1), T(1)}, time_reference_since{};
-  bool steering_needs_angles = false;          ///< a law's argument is a latitude, longitude or path angle
-  bool aerodynamics_need_angles = false;       ///< so is a coefficient term's argument or multiplier
-  bool aerodynamics_need_wind_angles = false;  ///< a term uses the sideslip or bank angle
+  DictionaryReads reads;                       ///< what the phase's models read of the dictionary
+  bool aerodynamics_need_wind_angles = false;  ///< a coefficient term uses the sideslip or bank angle
   Aeroheating<T, Models> heating;              ///< the heat rate model and TPS panels
   bool heats = false;                          ///< the heat rate model is not NoHeating
-  bool heating_needs_angles = false;           ///< a heating table reads a latitude, longitude or path angle
   /// A feedback law's F_a or Fdot_a follows from the attitude: it is read at the nominal angles.
   bool feedback_after_attitude = false;
   std::optional<AccelerationSteering<T>> acceleration_steering;  ///< solves the steering by equations
@@ -84,12 +95,19 @@ inline constexpr std::array<FlightVariable<T>, 7> kAngleFields{&FlightVariables<
                                                                &FlightVariables<T>::relative_flight_path_angle,
                                                                &FlightVariables<T>::altitude_rate};
 
-/// \brief True when `field` is one of `kAngleFields`.
+/// \brief Adds to `reads` the group of the dictionary's variable `field` (none for a variable the
+/// equations compute anyway).
 template <Scalar T>
-bool needs_angles(FlightVariable<T> field) {
+void add_read(DictionaryReads& reads, FlightVariable<T> field) {
+  using V = FlightVariables<T>;
   for (const auto angle : kAngleFields<T>)
-    if (angle == field) return true;
-  return false;
+    if (angle == field) reads.angles = true;
+  if (field == &V::time_reference_1 || field == &V::time_reference_2 || field == &V::time_reference_3) {
+    reads.time_references = true;
+  }
+  if (field == &V::weight || field == &V::propellant_mass || field == &V::propellant_consumed) reads.masses = true;
+  if (field == &V::inertial_speed) reads.inertial_speed = true;
+  if (field == &V::heat_load || field == &V::heating_indicator || field == &V::tps_mass) reads.heat_totals = true;
 }
 
 }  // namespace post

@@ -159,11 +159,16 @@ class RigidBody6 {
  private:
   using T = scalar;
 
+  /// Without engines and aerodynamics in the model set, no force acts but gravity, and no model
+  /// reads the dictionary: an evaluation that does not fill it is gravity and the rotation alone.
+  static constexpr bool kForces = Models::has_engines || Models::has_aerodynamics;
+  static constexpr bool kHeating = Models::template has_heating<T>;
+
   template <bool Full>
   State evaluate(const Data& active, const T& t, const State& x, FlightVariables<T>& known) const {
-    const Vector3<Eci, T> v_air = environment_.variables_before_attitude(
-        active, t, x, Full || active.aerodynamics_need_angles || active.heating_needs_angles, known);
-    const Quaternion<Body, Eci, T> q = x.q_body_eci();
+    if constexpr (!Full && !kForces && !kHeating) return free_motion(active, x);
+    const Vector3<Eci, T> v_air = environment_.variables_before_attitude(active, t, x, Full, known);
+    const Quaternion<Body, Eci, T> q = unit(x.attitude);
     const Rotation<Body, Eci, T> C_body_eci = q.to_rotation();
     if (Full) {
       const EulerAngles<T> euler =
@@ -192,6 +197,25 @@ class RigidBody6 {
     return derivative;
   }
 
+  /// The derivative under gravity alone (within the ground constraint), with no mass flow.
+  State free_motion(const Data& active, const State& x) const {
+    Vector3<Eci, T> gravity = environment_.gravity().acceleration(x.position);
+    constrain(active.constraint, environment_.planet(), x.position, x.velocity, gravity);
+    return {x.velocity,
+            gravity,
+            T(0),
+            T(0),
+            T(0),
+            unit(x.attitude).derivative(x.body_rates),
+            body_acceleration(x.body_rates)};
+  }
+
+  /// `q / |q|`, unchecked: a collapsed quaternion gives a non-finite derivative, which the step
+  /// that took it reports.
+  static Quaternion<Body, Eci, T> unit(const typename State::Coefficients& q) {
+    return Quaternion<Body, Eci, T>(typename State::Coefficients(q / q.norm()));
+  }
+
   /// Euler's equations without moments: `domega/dt = I^-1 (-omega x I omega)`.
   Vector3<Body, T> body_acceleration(const Vector3<Body, T>& omega) const {
     const Vector3<Body, T> momentum(start_.inertia * omega.components());
@@ -200,6 +224,7 @@ class RigidBody6 {
 
   /// d|A_s|/dt along the motion `f`, the attitude moving with it.
   T load_rate(const Data& active, const T& t, const State& x, const State& f) const {
+    if constexpr (!kForces) return T(0);  // no force acts but gravity: the sensed acceleration is 0
     return rate_along(t, x, f, [&](const T& s, const State& y) {
       FlightVariables<T> at;
       evaluate<false>(active, s, y, at);
@@ -210,7 +235,7 @@ class RigidBody6 {
   T heat_rate_rate(const Data& active, const T& t, const State& x, const State& f) const {
     return rate_along(t, x, f, [&](const T& s, const State& y) {
       FlightVariables<T> at;
-      environment_.variables_before_attitude(active, s, y, active.heating_needs_angles, at);
+      environment_.variables_before_attitude(active, s, y, false, at);
       return at.heat_rate;
     });
   }

@@ -134,9 +134,7 @@ class Translational3 {
   /// `Full`, else what the models need and the throttle.
   template <bool Full>
   State evaluate(const Data& active, const T& t, const State& x, FlightVariables<T>& known) const {
-    const Vector3<Eci, T> v_air = environment_.variables_before_attitude(
-        active, t, x,
-        Full || active.steering_needs_angles || active.aerodynamics_need_angles || active.heating_needs_angles, known);
+    const Vector3<Eci, T> v_air = environment_.variables_before_attitude(active, t, x, Full, known);
     if (kFeedback && active.feedback_after_attitude) {
       // The feedback variables that follow from the attitude, at the laws' nominal angles.
       forces<true>(active, t, x, v_air,
@@ -233,7 +231,7 @@ class Translational3 {
   T heat_rate_rate(const Data& active, const T& t, const State& x, const State& f) const {
     return rate_along(t, x, f, [&](const T& s, const State& y) {
       FlightVariables<T> at;
-      environment_.variables_before_attitude(active, s, y, active.heating_needs_angles, at);
+      environment_.variables_before_attitude(active, s, y, false, at);
       return at.heat_rate;
     });
   }

@@ -90,9 +90,12 @@ class PhaseEngine {
   /// \brief Which smooth piece of the right-hand side (t, x) lies in (`Dynamics::piece`).
   Piece piece(const PhaseData& active, const scalar& t, const State& x) const { return dynamics_.piece(active, t, x); }
 
-  /// \brief The right-hand side at (t, x) under `active`; fills the dictionary when `out` is given.
-  State derivative(const PhaseData& active, const scalar& t, const State& x,
-                   FlightVariables<scalar>* out = nullptr) const {
+  /// \brief The right-hand side at (t, x) under `active`.
+  State derivative(const PhaseData& active, const scalar& t, const State& x) const {
+    return dynamics_.derivative(active, t, x);
+  }
+  /// \brief The same, filling the dictionary `out`.
+  State derivative(const PhaseData& active, const scalar& t, const State& x, FlightVariables<scalar>* out) const {
     return dynamics_.derivative(active, t, x, out);
   }
 
@@ -241,6 +244,7 @@ void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& 
     dynamics_.variables_before_attitude(run.active, run.t, run.x, start);
     resolve_steering(input, end, run.active, start, {previous.roll, previous.yaw, previous.pitch});
   }
+  run.active.reads = dictionary_reads(run.active, D::has_guidance && run.active.guidance_mode != 0);
 }
 
 /// Flies phases `k` on from `run` (the data of phase k - 1 in force at its end).

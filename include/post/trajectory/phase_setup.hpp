@@ -122,15 +122,11 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
   if (input.heating) {
     active.heating = input.heating->validate();
     active.heats = active.heating.heats();
-    active.heating_needs_angles = std::any_of(kAngleFields<T>.begin(), kAngleFields<T>.end(),
-                                              [&](auto field) { return active.heating.uses(field); });
   }
   const auto* coefficients =
       active.stage.aerodynamics ? model_if<CoefficientAerodynamics<T>>(*active.stage.aerodynamics) : nullptr;
-  const auto uses = [&](FlightVariable<T> field) { return coefficients && coefficients->uses(field); };
-  active.aerodynamics_need_angles = std::any_of(kAngleFields<T>.begin(), kAngleFields<T>.end(), uses);
-  active.aerodynamics_need_wind_angles =
-      uses(&FlightVariables<T>::sideslip_angle) || uses(&FlightVariables<T>::bank_angle);
+  active.aerodynamics_need_wind_angles = coefficients && (coefficients->uses(&FlightVariables<T>::sideslip_angle) ||
+                                                          coefficients->uses(&FlightVariables<T>::bank_angle));
   if (input.jettison_mass && input.jettison_mass_fraction) {
     throw InputError("the phase gives both a jettison mass and a jettison mass-fraction table", "give one of them");
   }
@@ -177,6 +173,31 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
 }
 
 }  // namespace detail
+
+/// \brief What the models in force read of the dictionary before the attitude: the steering
+/// channels' arguments and feedback variables, the coefficient terms, the aeroheating tables and
+/// the steering equations; all of it for user guidance (`guided`).
+template <Scalar T, class Models>
+DictionaryReads dictionary_reads(const PhaseData<T, Models>& active, bool guided) {
+  if (guided) return {true, true, true, true, true};
+  DictionaryReads reads;
+  for (const auto& channel : active.channel) {
+    add_read(reads, channel.argument);
+    for (const auto field : channel.feedback)
+      if (field) add_read(reads, field);
+  }
+  const auto* coefficients =
+      active.stage.aerodynamics ? model_if<CoefficientAerodynamics<T>>(*active.stage.aerodynamics) : nullptr;
+  for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>) {
+    if ((coefficients && coefficients->uses(info.field)) || active.heating.uses(info.field))
+      add_read(reads, info.field);
+  }
+  if (active.acceleration_steering) {
+    for (std::size_t i = 0; i < active.acceleration_steering->equations.size(); ++i)
+      add_read(reads, active.steering_equation_fields[i]);
+  }
+  return reads;
+}
 
 /// \brief Applies an event's `input` (a phase's, or an interrupt's changes) at time `t` (s) to
 /// the data in force `active` and `leg` and to the state `x` (its mass), with `end` the criterion
@@ -258,7 +279,7 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
                       const FlightVariables<T>& start, const std::array<T, 3>& carried) {
   using Law = typename PhaseInput<T, Models>::Law;
   const std::optional<Law>* given[3] = {&input.roll, &input.yaw, &input.pitch};
-  active.steering_needs_angles = active.feedback_after_attitude = false;
+  active.feedback_after_attitude = false;
   for (int c = 0; c < 3; ++c) {
     auto& channel = active.channel[c];
     if (*given[c]) visit_model([&](const auto& law) { channel.law = law; }, **given[c]);
@@ -282,10 +303,8 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
           active.feedback_after_attitude = true;
         }
       }
-      for (const auto field : channel.feedback) {
-        active.steering_needs_angles = active.steering_needs_angles || (field && needs_angles<T>(field));
+      for (const auto field : channel.feedback)
         active.computes_load_rate = active.computes_load_rate || field == &FlightVariables<T>::sensed_acceleration_rate;
-      }
       channel.argument = channel.feedback[0];
     } else if (const auto* to_event = model_if<SteeringToEvent<T>>(channel.law)) {
       channel.argument = steering_argument<T>(end.variable, "a piecewise-linear steering law ending on");
@@ -298,7 +317,6 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
       }
       channel.slope = (to_event->target - channel.start_angle) / (end.value - channel.start_argument);
     }
-    active.steering_needs_angles = active.steering_needs_angles || needs_angles<T>(channel.argument);
   }
 }
 
