@@ -38,13 +38,14 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/post-config.cmake
 
 if(POST_BUILD_TESTS OR POST_BUILD_EXAMPLES OR POST_BUILD_BENCHMARKS)
   include(cmake/post-project-options.cmake)
+  if(POST_BUILD_TESTS)
+    enable_testing()
+  endif()
+  # The examples' shared parts (post_example_parts) serve the tests and benchmarks too.
+  add_subdirectory(examples)
 endif()
 if(POST_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
-endif()
-if(POST_BUILD_EXAMPLES)
-  add_subdirectory(examples)
 endif()
 if(POST_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

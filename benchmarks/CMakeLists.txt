@@ -6,13 +6,13 @@ add_executable(planet_ratios planet_ratios.cpp)
 target_link_libraries(planet_ratios PRIVATE post::post post_project_options)
 
 add_executable(simulator_ratios simulator_ratios/main.cpp simulator_ratios/composed.cpp simulator_ratios/hand_written.cpp)
-target_link_libraries(simulator_ratios PRIVATE post::post post_project_options)
+target_link_libraries(simulator_ratios PRIVATE post_example_simulators post_project_options)
 
 # The optimizer on Example 1; NLopt's SLSQP (Debian libnlopt-cxx-dev) is its peer when found.
 find_library(POST_NLOPT_LIBRARY nlopt)
 find_path(POST_NLOPT_INCLUDE nlopt.hpp)
 add_executable(optimizer_ratios optimizer_ratios.cpp)
-target_link_libraries(optimizer_ratios PRIVATE post::post post_project_options)
+target_link_libraries(optimizer_ratios PRIVATE post_example_parts post_project_options)
 if(POST_NLOPT_LIBRARY AND POST_NLOPT_INCLUDE)
   target_link_libraries(optimizer_ratios PRIVATE ${POST_NLOPT_LIBRARY})
   target_include_directories(optimizer_ratios SYSTEM PRIVATE ${POST_NLOPT_INCLUDE})
@@ -44,7 +44,7 @@ endif()
 # The integrator work-precision suite; CVODE (Debian libsundials-dev) is a peer when found.
 find_package(SUNDIALS QUIET)
 add_executable(integrators integrators/main.cpp)
-target_link_libraries(integrators PRIVATE post::post post_project_options)
+target_link_libraries(integrators PRIVATE post_example_simulators post_project_options)
 # odeint's steppers copy their uninitialized std::array temporaries when made controlled.
 target_compile_options(integrators PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
 if(TARGET SUNDIALS::cvode_shared AND TARGET SUNDIALS::nvecserial_shared)

@@ -1,8 +1,23 @@
+# What the examples, their tests and the benchmarks share, compiled once: the cases' simulators and
+# the searches' least-squares kernels (compiled_once.hpp), and the examples' searches, each in a
+# file of its own so that no file takes long to compile.
+add_library(post_example_simulators STATIC
+  compiled_once/ascent_simulator.cpp compiled_once/entry_simulator.cpp
+  compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp)
+target_link_libraries(post_example_simulators PUBLIC post::post PRIVATE post_project_options)
+add_library(post_example_parts STATIC
+  ascent_optimization_search.cpp cruise_point_performance_search.cpp entry_targeting_search.cpp ssto_entry_study.cpp)
+target_link_libraries(post_example_parts PUBLIC post_example_simulators PRIVATE post_project_options)
+
+if(NOT POST_BUILD_EXAMPLES)
+  return()
+endif()
+
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
     ssto_entry)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE post::post post_project_options)
+  target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
 
 if(POST_BUILD_TESTS)

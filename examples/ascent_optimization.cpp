@@ -127,9 +127,7 @@ int main(int argc, char** argv) {
     }
     post::SearchOptions settings = options(threads);
     settings.trace = !line.json;
-    const auto result = post::projected_gradient(problem, settings, [&](const post::IterationRecord& r) {
-      if (!line.json) print_iteration(r);
-    });
+    const auto result = solve(problem, settings, line.json ? nullptr : &print_iteration);
     if (line.json) {
       print_json(result, problem);
       return result.status == post::SearchStatus::converged ? 0 : 1;

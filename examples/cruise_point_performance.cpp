@@ -103,9 +103,7 @@ int main(int argc, char** argv) {
     }
     post::SearchOptions settings = options();
     settings.trace = !line.json;
-    const auto result = post::projected_gradient(problem, settings, [&](const post::IterationRecord& r) {
-      if (!line.json) print_iteration(r);
-    });
+    const auto result = solve(problem, settings, line.json ? nullptr : &print_iteration);
     const CruisePoint envelope = envelope_maximum(problem);
     if (line.json) {
       print_json(result, problem, envelope);

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "compiled_once.hpp"
+
 namespace cruise_point_performance {
 
 constexpr double kFoot = 0.3048;                         // m
@@ -91,7 +93,7 @@ inline post::LaunchSite<> start(const Guess& guess = {}) {
           .relative_heading = 90.0 * kDegree};
 }
 
-using Simulator = post::Simulator<post::UsStandard1962<>>;
+using Simulator = example::EntrySimulator;
 
 /// Our choice of Earth: POST's default 1960 Fisher Earth with the 1962 U.S. Standard Atmosphere.
 inline Simulator simulator(const Guess& guess = {}) {
@@ -154,6 +156,11 @@ inline post::SearchOptions options() {
 }
 
 using Problem = post::TrajectoryProblem<Simulator>;
+
+/// \brief The search: the projected gradient method from the problem's initial controls,
+/// reporting each iteration to `progress` when given (cruise_point_performance_search.cpp).
+post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
+                         void (*progress)(const post::IterationRecord&) = nullptr);
 
 // The cruise envelope the search replaces (the seed: "it eliminates the requirement of plotting
 // families of thrust required and thrust available curves"), by nested bisections that use the

@@ -32,6 +32,10 @@ post::SearchOptions options() {
   return options;
 }
 
+void print_iteration(const post::IterationRecord& r) {
+  std::printf("%4zu %12.4g %10.3e %22.9f %18.9f\n", r.iteration, r.p2, r.step, r.controls[0], r.controls[1]);
+}
+
 void print_json(const post::SearchResult& result, const Problem& problem) {
   std::cout << "{\"status\": \"" << post::to_string(result.status)
             << "\", \"iterations\": " << result.iterations.size() - 1
@@ -104,11 +108,7 @@ int main(int argc, char** argv) {
                   kSiteLongitudeDeg);
       std::printf("%4s %12s %10s %22s %18s\n", "iter", "P2", "|du|/s", "flight path, deg", "heading, deg");
     }
-    const auto result = post::newton_raphson(problem, options(), [&](const post::IterationRecord& r) {
-      if (!line.json) {
-        std::printf("%4zu %12.4g %10.3e %22.9f %18.9f\n", r.iteration, r.p2, r.step, r.controls[0], r.controls[1]);
-      }
-    });
+    const auto result = solve(problem, options(), line.json ? nullptr : &print_iteration);
     if (line.json) {
       print_json(result, problem);
       return result.status == post::SearchStatus::converged ? 0 : 1;

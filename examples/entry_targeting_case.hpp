@@ -12,6 +12,8 @@
 
 #include <vector>
 
+#include "compiled_once.hpp"
+
 namespace entry_targeting {
 
 const double kDegree = post::kRadiansPerDegree<double>;  // rad
@@ -27,7 +29,7 @@ inline post::LaunchSite<> entry_interface(double flight_path_deg = -1.2, double 
           .relative_heading = heading_deg * kDegree};
 }
 
-using Simulator = post::Simulator<post::UsStandard1962<>>;
+using Simulator = example::EntrySimulator;
 
 /// A spherical Earth with the 1962 standard atmosphere (vacuum above its range).
 inline Simulator simulator() {
@@ -73,5 +75,10 @@ inline post::SearchFormulation formulation(double flight_path_deg = -1.2, double
 }
 
 using Problem = post::TrajectoryProblem<Simulator>;
+
+/// \brief The targeting: Newton-Raphson from the problem's initial controls, reporting each
+/// iteration to `progress` when given (entry_targeting_search.cpp).
+post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
+                         void (*progress)(const post::IterationRecord&) = nullptr);
 
 }  // namespace entry_targeting

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <vector>
 
+#include "compiled_once.hpp"
+
 namespace sample_ascent {
 
 /// Inertial Euler pitch as a polynomial in the time since the phase's event, rates in deg/s,
@@ -123,6 +125,7 @@ template <post::Scalar T = double, class Models = post::AllModels>
 using SimulatorOf =
     post::Simulator<post::PostStandard1962<T>, post::PointMassGravity<T>, post::NoWind<T>, post::NoGuidance, Models>;
 using Simulator = SimulatorOf<>;
+static_assert(std::same_as<Simulator, example::AscentSimulator>);
 
 template <post::Scalar T = double, class Models = post::AllModels>
 SimulatorOf<T, Models> simulator() {

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "compiled_once.hpp"
+
 namespace ssto_entry {
 
 const post::UnitSystem kEnglish = post::UnitSystem::english;
@@ -74,7 +76,7 @@ inline post::LaunchSite<> entry_interface() {
 }
 
 /// The deck's atmosphere option is the 1962 U.S. Standard (to 700 km, above the 400 000 ft start).
-using Simulator = post::Simulator<post::UsStandard1962<>>;
+using Simulator = example::EntrySimulator;
 
 inline Simulator simulator() {
   return {earth(), post::UsStandard1962<>(), entry_interface()};
@@ -394,27 +396,8 @@ inline post::SearchOptions options() {
   return options;
 }
 
-/// Newton-Raphson for a targeting run, the projected gradient for an optimization run.
-struct Solve {
-  template <class Problem>
-  post::SearchResult operator()(const Problem& problem, const post::SearchOptions& options) const {
-    return problem.objective_weight() == 0.0 ? post::newton_raphson(problem, options)
-                                             : post::projected_gradient(problem, options);
-  }
-};
-
-/// The study: run 1 (the pull-out), then run 2 from its converged bank angle with the closed-loop
-/// phases added and the departure search.
-inline std::vector<post::RunRecord> study(const Simulator& flight, const post::SearchOptions& settings = options()) {
-  post::RunInput base{.phases = pull_out_phases(), .search = pull_out_search(), .search_options = settings};
-  return post::multiple_runs(flight, base, Solve{}, post::Run{"pull_out", [](post::RunInput&) {}},
-                             post::Run{"departure",
-                                       [](post::RunInput& input) {
-                                         const auto more = closed_loop_phases();
-                                         input.phases.insert(input.phases.end(), more.begin(), more.end());
-                                         input.search = departure_search();
-                                       },
-                                       post::RunStart::previous_result});
-}
+/// \brief The study: run 1 (the pull-out), then run 2 from its converged bank angle with the
+/// closed-loop phases added and the departure search (ssto_entry_study.cpp).
+std::vector<post::RunRecord> study(const Simulator& flight, const post::SearchOptions& settings = options());
 
 }  // namespace ssto_entry

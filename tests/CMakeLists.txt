@@ -1,7 +1,8 @@
 find_package(doctest 2.4 REQUIRED)
 
-add_library(post_doctest_main STATIC support/doctest_main.cpp)
-target_link_libraries(post_doctest_main PUBLIC doctest::doctest post::post post_project_options)
+add_library(post_doctest_main STATIC support/doctest_main.cpp support/compiled_once/vacuum_simulator.cpp
+  support/compiled_once/point_mass_vacuum_simulator.cpp support/compiled_once/exponential_simulator.cpp)
+target_link_libraries(post_doctest_main PUBLIC doctest::doctest post_example_parts post_project_options)
 target_include_directories(post_doctest_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(post_doctest_main PUBLIC POST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -5,6 +5,7 @@
 
 #include "post/optimize/davidon.hpp"
 #include "post/optimize/function_model.hpp"
+#include "post/optimize/least_squares.hpp"
 #include "post/optimize/multiple_runs.hpp"
 #include "post/optimize/newton_raphson.hpp"
 #include "post/optimize/nonlinear_program.hpp"

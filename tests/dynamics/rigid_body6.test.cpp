@@ -15,6 +15,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 using Rigid = post::RigidBodySimulator<post::NoAtmosphere<>, post::PointMassGravity<>>;

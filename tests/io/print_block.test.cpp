@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 std::vector<std::string> lines(const std::string& text) {

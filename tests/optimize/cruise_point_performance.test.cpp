@@ -13,6 +13,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../../examples/cruise_point_performance_case.hpp"
 
 using namespace cruise_point_performance;

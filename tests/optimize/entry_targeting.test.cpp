@@ -8,6 +8,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../../examples/entry_targeting_case.hpp"
 
 using namespace entry_targeting;

@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../../examples/ssto_entry_case.hpp"
 
 using namespace ssto_entry;

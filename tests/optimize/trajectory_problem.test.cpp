@@ -11,6 +11,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../../examples/ascent_optimization_case.hpp"
 
 namespace {

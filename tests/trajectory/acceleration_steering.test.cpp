@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 constexpr double kG0 = 9.80665;

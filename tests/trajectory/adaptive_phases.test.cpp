@@ -10,6 +10,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../../examples/sample_ascent_case.hpp"
 #include "support/approx.hpp"
 

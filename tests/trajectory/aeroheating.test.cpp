@@ -13,6 +13,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 constexpr double kFoot = 0.3048;

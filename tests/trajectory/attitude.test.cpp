@@ -11,6 +11,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 /// A planet whose gravity is negligible (mu = 1 m^3/s^2); it turns like the Earth.

@@ -10,6 +10,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 constexpr double kG0 = 9.80665;

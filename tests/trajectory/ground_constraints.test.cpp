@@ -12,6 +12,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "support/approx.hpp"
 
 using post::test::relative_error;

@@ -10,6 +10,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 using Simulator = post::Simulator<post::UsStandard1962<>>;

@@ -11,6 +11,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 /// A planet of negligible gravity and curvature (radius 6.4e9 m), which does not turn.

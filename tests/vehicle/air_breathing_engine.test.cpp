@@ -10,6 +10,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 /// U.S. Standard Atmosphere 1962 at the tropopause, 11 000 m geopotential (Table I).

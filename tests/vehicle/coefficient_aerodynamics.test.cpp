@@ -6,6 +6,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 #include "../examples/sample_ascent_case.hpp"
 
 namespace {

@@ -9,6 +9,8 @@
 
 #include <doctest/doctest.h>
 
+#include "support/simulators.hpp"
+
 namespace {
 
 using All = post::AllModels;

@@ -9,8 +9,10 @@
 #include <variant>
 
 #include <boost/hana/append.hpp>
+#include <boost/hana/bool.hpp>
 #include <boost/hana/contains.hpp>
 #include <boost/hana/fold_left.hpp>
+#include <boost/hana/remove_if.hpp>
 #include <boost/hana/size.hpp>
 #include <boost/hana/tuple.hpp>
 #include <boost/hana/type.hpp>
@@ -61,6 +63,14 @@ constexpr auto unique_types(auto types) {
       return hana::append(kept, type);
     }
   });
+}
+
+/// The types of `types` but `Excluded`.
+template <class Excluded>
+constexpr auto without(auto types) {
+  namespace hana = boost::hana;
+  return hana::remove_if(types,
+                         [](auto type) { return hana::bool_c<std::same_as<typename decltype(type)::type, Excluded>>; });
 }
 
 }  // namespace detail

@@ -10,9 +10,11 @@
 #include <cstddef>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "post/optimize/davidon.hpp"
+#include "post/optimize/least_squares.hpp"
 #include "post/optimize/line_search.hpp"
 #include "post/optimize/search.hpp"
 
@@ -108,9 +110,9 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
         multipliers.resize(0);
         break;
       }
-      const auto decomposition = a.transpose().completeOrthogonalDecomposition();
-      multipliers = decomposition.solve(d->gradient);
-      projection = Eigen::MatrixXd::Identity(m, m) - a.completeOrthogonalDecomposition().pseudoInverse() * a;
+      NullSpaceProjection<> on_constraints = null_space_projection(a, d->gradient);
+      multipliers = std::move(on_constraints.multipliers);
+      projection = std::move(on_constraints.projection);
       Eigen::Index most_negative = -1;
       for (std::size_t i = 0; i < active.size(); ++i) {
         const auto k = static_cast<Eigen::Index>(i);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "post/core/error.hpp"
+#include "post/optimize/least_squares.hpp"
 #include "post/optimize/nonlinear_program.hpp"
 #include "post/optimize/sensitivities.hpp"
 
@@ -253,9 +254,7 @@ class Search {
     if (violated.empty()) return true;
     const Eigen::MatrixXd a = d.jacobian(violated, Eigen::all);
     const Eigen::VectorXd c = c_(violated);
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition(a);
-    decomposition.setThreshold(kRankThreshold);
-    if (search_p2(limited(-decomposition.solve(c)), runs, step)) return true;
+    if (search_p2(limited(-minimum_norm_solution(a, c, kRankThreshold)), runs, step)) return true;
     const Eigen::VectorXd descent = -(a.transpose() * c);
     const double along = (a * descent).squaredNorm();
     return along > 0.0 && search_p2(limited(descent * (descent.squaredNorm() / along)), runs, step);

@@ -79,14 +79,12 @@ struct Aerodynamics {
 template <template <Scalar> class... Laws>
 struct Steering {
   using kind = detail::steering_kind;
+  /// The laws proper (a Hana tuple type of types), without `AccelerationSteering`.
   template <Scalar T>
-  static constexpr auto all = boost::hana::tuple_t<Laws<T>...>;
-  /// The laws proper, without `AccelerationSteering`.
+  using laws = decltype(detail::without<AccelerationSteering<T>>(boost::hana::tuple_t<Laws<T>...>));
+  /// True when phases may steer by generalized acceleration steering.
   template <Scalar T>
-  static constexpr auto laws =
-      detail::unique_types(boost::hana::remove_if(boost::hana::tuple_t<Laws<T>...>, [](auto law) {
-        return boost::hana::bool_c<std::same_as<typename decltype(law)::type, AccelerationSteering<T>>>;
-      }));
+  static constexpr bool by_equations = (std::same_as<Laws<T>, AccelerationSteering<T>> || ...);
 };
 
 /// \brief The heat-rate models a phase may give: `ChapmanHeating`, `TableHeating`, `UserHeating`
@@ -155,12 +153,12 @@ struct ModelSet {
   using aerodynamics = typename aerodynamic_models::template one_of<T>;
   /// A steering law a phase gives a channel.
   template <Scalar T>
-  using steering_law =
-      typename decltype(boost::hana::unpack(steering::template laws<T>, boost::hana::template_<OneOf>))::type;
+  using steering_law = typename decltype(boost::hana::unpack(typename steering::template laws<T>{},
+                                                             boost::hana::template_<OneOf>))::type;
   /// The law a channel holds: a given law, or the constant polynomial of a channel never steered.
   template <Scalar T>
   using channel_law = typename decltype(boost::hana::unpack(
-      boost::hana::prepend(steering::template laws<T>, boost::hana::type_c<SteeringPolynomial<T>>),
+      boost::hana::prepend(typename steering::template laws<T>{}, boost::hana::type_c<SteeringPolynomial<T>>),
       boost::hana::template_<OneOf>))::type;
   /// A phase's heat-rate model.
   template <Scalar T>
@@ -179,8 +177,7 @@ struct ModelSet {
   static constexpr bool has_steering_law = can_hold<steering_law<T>, Law>;
   /// True when phases may steer by generalized acceleration steering.
   template <Scalar T>
-  static constexpr bool has_acceleration_steering =
-      decltype(boost::hana::contains(steering::template all<T>, boost::hana::type_c<AccelerationSteering<T>>))::value;
+  static constexpr bool has_acceleration_steering = steering::template by_equations<T>;
   template <Scalar T>
   static constexpr bool has_heating = !std::same_as<heat_rate<T>, NoHeating<T>>;
   template <class Choice>

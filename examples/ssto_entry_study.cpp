@@ -1,0 +1,32 @@
+// The study of examples/ssto_entry.cpp (Newton-Raphson and the projected gradient over the two
+// runs), in a file of its own to keep each file's compile time short.
+
+#include "ssto_entry_case.hpp"
+
+namespace ssto_entry {
+namespace {
+
+/// Newton-Raphson for a targeting run, the projected gradient for an optimization run.
+struct Solve {
+  template <class Problem>
+  post::SearchResult operator()(const Problem& problem, const post::SearchOptions& options) const {
+    return problem.objective_weight() == 0.0 ? post::newton_raphson(problem, options)
+                                             : post::projected_gradient(problem, options);
+  }
+};
+
+}  // namespace
+
+std::vector<post::RunRecord> study(const Simulator& flight, const post::SearchOptions& settings) {
+  post::RunInput base{.phases = pull_out_phases(), .search = pull_out_search(), .search_options = settings};
+  return post::multiple_runs(flight, base, Solve{}, post::Run{"pull_out", [](post::RunInput&) {}},
+                             post::Run{"departure",
+                                       [](post::RunInput& input) {
+                                         const auto more = closed_loop_phases();
+                                         input.phases.insert(input.phases.end(), more.begin(), more.end());
+                                         input.search = departure_search();
+                                       },
+                                       post::RunStart::previous_result});
+}
+
+}  // namespace ssto_entry

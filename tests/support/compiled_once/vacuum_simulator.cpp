@@ -1,0 +1,4 @@
+// A simulator the tests share, compiled once (simulators.hpp).
+#include "../simulators.hpp"
+
+template class post::PhaseEngine<post::test::VacuumSimulator::dynamics_type>;
