@@ -1,12 +1,11 @@
-# What the examples, their tests and the benchmarks share, compiled once: the cases' simulators and
-# the searches' least-squares kernels (compiled_once.hpp), and the examples' searches, each in a
-# file of its own so that no file takes long to compile.
-add_library(post_example_simulators STATIC
-  compiled_once/ascent_simulator.cpp compiled_once/entry_simulator.cpp
-  compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp)
+# What the examples, their tests and the benchmarks share, compiled once (compiled_once.hpp): the
+# cases' simulators; the searches over them and their least-squares kernels; the SSTO entry's study.
+add_library(post_example_simulators STATIC compiled_once/ascent_simulator.cpp compiled_once/entry_simulator.cpp)
 target_link_libraries(post_example_simulators PUBLIC post::post PRIVATE post_project_options)
 add_library(post_example_parts STATIC
-  ascent_optimization_search.cpp cruise_point_performance_search.cpp entry_targeting_search.cpp ssto_entry_study.cpp)
+  compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp
+  compiled_once/ascent_optimization.cpp compiled_once/entry_optimization.cpp compiled_once/entry_targeting.cpp
+  ssto_entry_study.cpp)
 target_link_libraries(post_example_parts PUBLIC post_example_simulators PRIVATE post_project_options)
 
 if(NOT POST_BUILD_EXAMPLES)

@@ -83,8 +83,10 @@ inline post::SearchOptions options(std::size_t threads = 1) {
 using Problem = post::TrajectoryProblem<sample_ascent::Simulator>;
 
 /// \brief The search: the projected gradient method from the problem's initial controls,
-/// reporting each iteration to `progress` when given (ascent_optimization_search.cpp).
-post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
-                         void (*progress)(const post::IterationRecord&) = nullptr);
+/// reporting each iteration to `progress` when given (compiled once: example::optimize).
+inline post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
+                                example::Progress progress = nullptr) {
+  return example::optimize(problem, settings, progress);
+}
 
 }  // namespace ascent_optimization

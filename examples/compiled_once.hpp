@@ -1,10 +1,13 @@
 #pragma once
 // What the examples, their tests and the benchmarks compile once, in examples/compiled_once/,
 // rather than in every file that uses it (docs/architecture.md, "Compiling the heavy parts
-// once"): the cases' two simulators and the searches' least-squares kernels. The case headers
-// include this file, so that no file which includes them compiles these again.
+// once"): the cases' two simulators, the searches over them and the searches' least-squares
+// kernels. The case headers include this file, so that no file which includes them compiles these
+// again.
 
 #include <post/optimize/least_squares.hpp>
+#include <post/optimize/search.hpp>
+#include <post/optimize/trajectory_problem.hpp>
 #include <post/planet/point_mass_gravity.hpp>
 #include <post/planet/post_standard_1962.hpp>
 #include <post/planet/us_standard_1962.hpp>
@@ -17,11 +20,29 @@ using AscentSimulator = post::Simulator<post::PostStandard1962<>, post::PointMas
 /// The entries' and the cruise's simulator: the U.S. Standard Atmosphere 1962 over the zonal field.
 using EntrySimulator = post::Simulator<post::UsStandard1962<>>;
 
+using AscentProblem = post::TrajectoryProblem<AscentSimulator>;
+using EntryProblem = post::TrajectoryProblem<EntrySimulator>;
+/// Where a search reports each iteration, if anywhere.
+using Progress = void (*)(const post::IterationRecord&);
+
+/// The projected gradient method from the problem's initial controls (compiled_once/ascent_optimization.cpp).
+post::SearchResult optimize(const AscentProblem& problem, const post::SearchOptions& settings, Progress progress);
+/// The projected gradient method from the problem's initial controls (compiled_once/entry_optimization.cpp).
+post::SearchResult optimize(const EntryProblem& problem, const post::SearchOptions& settings, Progress progress);
+/// Newton-Raphson from the problem's initial controls (compiled_once/entry_targeting.cpp).
+post::SearchResult target(const EntryProblem& problem, const post::SearchOptions& settings, Progress progress);
+
+/// The searches' observer that passes each iteration on to `progress`.
+inline auto reporting_to(Progress progress) {
+  return [progress](const post::IterationRecord& record) {
+    if (progress) progress(record);
+  };
+}
+
 }  // namespace example
 
 extern template class post::PhaseEngine<example::AscentSimulator::dynamics_type>;
 extern template class post::PhaseEngine<example::EntrySimulator::dynamics_type>;
 extern template post::DynamicVector<> post::minimum_norm_solution(const post::DynamicMatrix<>&,
                                                                   const post::DynamicVector<>&, const double&);
-extern template post::NullSpaceProjection<> post::null_space_projection(const post::DynamicMatrix<>&,
-                                                                        const post::DynamicVector<>&);
+extern template post::DynamicMatrix<> post::null_space_projector(const post::DynamicMatrix<>&);

@@ -158,9 +158,11 @@ inline post::SearchOptions options() {
 using Problem = post::TrajectoryProblem<Simulator>;
 
 /// \brief The search: the projected gradient method from the problem's initial controls,
-/// reporting each iteration to `progress` when given (cruise_point_performance_search.cpp).
-post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
-                         void (*progress)(const post::IterationRecord&) = nullptr);
+/// reporting each iteration to `progress` when given (compiled once: example::optimize).
+inline post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
+                                example::Progress progress = nullptr) {
+  return example::optimize(problem, settings, progress);
+}
 
 // The cruise envelope the search replaces (the seed: "it eliminates the requirement of plotting
 // families of thrust required and thrust available curves"), by nested bisections that use the

@@ -77,8 +77,10 @@ inline post::SearchFormulation formulation(double flight_path_deg = -1.2, double
 using Problem = post::TrajectoryProblem<Simulator>;
 
 /// \brief The targeting: Newton-Raphson from the problem's initial controls, reporting each
-/// iteration to `progress` when given (entry_targeting_search.cpp).
-post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
-                         void (*progress)(const post::IterationRecord&) = nullptr);
+/// iteration to `progress` when given (compiled once: example::target).
+inline post::SearchResult solve(const Problem& problem, const post::SearchOptions& settings,
+                                example::Progress progress = nullptr) {
+  return example::target(problem, settings, progress);
+}
 
 }  // namespace entry_targeting

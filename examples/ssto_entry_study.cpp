@@ -8,10 +8,9 @@ namespace {
 
 /// Newton-Raphson for a targeting run, the projected gradient for an optimization run.
 struct Solve {
-  template <class Problem>
-  post::SearchResult operator()(const Problem& problem, const post::SearchOptions& options) const {
-    return problem.objective_weight() == 0.0 ? post::newton_raphson(problem, options)
-                                             : post::projected_gradient(problem, options);
+  post::SearchResult operator()(const example::EntryProblem& problem, const post::SearchOptions& options) const {
+    return problem.objective_weight() == 0.0 ? example::target(problem, options, nullptr)
+                                             : example::optimize(problem, options, nullptr);
   }
 };
 

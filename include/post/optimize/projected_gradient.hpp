@@ -110,9 +110,9 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
         multipliers.resize(0);
         break;
       }
-      NullSpaceProjection<> on_constraints = null_space_projection(a, d->gradient);
-      multipliers = std::move(on_constraints.multipliers);
-      projection = std::move(on_constraints.projection);
+      // The multipliers of the gradient on the active constraints, a^T lambda = g in least squares.
+      multipliers = minimum_norm_solution<double>(a.transpose(), d->gradient);
+      projection = null_space_projector<double>(a);
       Eigen::Index most_negative = -1;
       for (std::size_t i = 0; i < active.size(); ++i) {
         const auto k = static_cast<Eigen::Index>(i);
