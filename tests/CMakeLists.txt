@@ -83,3 +83,16 @@ foreach(source IN LISTS post_compile_fail_sources)
   target_compile_definitions(compile_fail_${stem}_compiles PRIVATE POST_SHOULD_COMPILE)
   set_tests_properties(compile_fail_${stem}_fails PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
 endforeach()
+
+# Regression: each case's JSON output agrees, text exactly and numbers to 1e-12 relative, with
+# the output of the last change meant to alter results (data/regression/README.md). These check
+# that a change which should not move a result does not; the cases' tests check the results
+# against POST and the published references.
+if(POST_BUILD_EXAMPLES)
+  add_executable(compare_output regression/compare_output.cpp)
+  target_link_libraries(compare_output PRIVATE post_project_options)
+  foreach(case sample_ascent ascent_optimization entry_targeting cruise_point_performance ssto_entry)
+    add_test(NAME regression_${case}
+      COMMAND compare_output ${CMAKE_CURRENT_SOURCE_DIR}/data/regression/${case}.json $<TARGET_FILE:${case}> --json)
+  endforeach()
+endif()
