@@ -65,3 +65,58 @@ TEST_CASE("propellant consumed counts the selected engines, carried over phases 
   CHECK_THROWS_WITH_AS(simulator().run({missing}), doctest::Contains("counts engine 2 of a stage with 2"),
                        post::InputError);
 }
+
+TEST_CASE("the engines stop when the propellant runs out: at the depletion time, with the rocket equation's speed") {
+  // 40 t of propellant at a constant flow: depletion at 40 t / m_dot; in free space the speed
+  // gained is the rocket equation's c ln(m_0 / m_f) with c = F / m_dot; then the mass and the
+  // speed stay, whatever the step and however long the phase.
+  const double flow = 1.0e6 / (kG0 * 300.0) + 5.0e5 / (kG0 * 450.0), exhaust = 1.5e6 / flow;
+  const double t_out = 4.0e4 / flow;
+  post::StepControl tight;
+  tight.relative_tolerance = tight.absolute_tolerance = 1e-12;
+  struct Case {
+    post::PhaseIntegrator integrator;
+    double step, tolerance;  // RK4's error at its step, DOP853's at its tolerance
+  };
+  for (const Case& c : {Case{post::FixedStepRk4{}, 1.0, 1e-6}, Case{post::FixedStepRk4{}, 0.37, 1e-7},
+                        Case{post::AdaptiveIntegration<post::Dop853>{tight}, 1.0, 1e-10}}) {
+    const post::PhaseInput<> burn{
+        .name = "burn", .stage = two_engines(), .integrator = c.integrator, .step = c.step, .end = {"time", 3.0 * t_out}};
+    const auto result = simulator().run({burn});
+    REQUIRE(result.events.size() == 1);
+    const auto& out = result.events.front();
+    CHECK(out.name == "propellant depleted");
+    CHECK(out.source.depletion);
+    CHECK(out.after.variables.time == doctest::Approx(t_out).epsilon(1e-10));
+    CHECK(out.after.variables.thrust == 0.0);
+    CHECK(result.final.state.mass == 1.0e4);
+    const auto gained = [&](const auto& sample) {
+      return (sample.state.velocity - result.samples.front().state.velocity).norm();
+    };
+    CHECK(gained(out.after) == doctest::Approx(exhaust * std::log(5.0)).epsilon(c.tolerance));
+    CHECK(gained(result.final) == doctest::Approx(gained(out.after)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("a run restarted after a depletion equals the full run") {
+  const double t_out = 4.0e4 / (1.0e6 / (kG0 * 300.0) + 5.0e5 / (kG0 * 450.0));
+  const std::vector<post::PhaseInput<>> phases{
+      {.name = "burn", .stage = two_engines(), .end = {"time", 1.5 * t_out}},
+      {.name = "coast", .end = {"time_since_event", 10.0}},
+  };
+  const auto sim = simulator();
+  const auto full = sim.run(phases);
+  const auto restarted = sim.rerun_from(full, 1, phases);
+  REQUIRE(full.events.size() == 2);
+  CHECK(full.events[0].source.depletion);
+  CHECK(restarted.final.state.mass == full.final.state.mass);
+  CHECK(restarted.final.state.velocity.x() == full.final.state.velocity.x());
+  CHECK(restarted.final.state.position.x() == full.final.state.position.x());
+}
+
+TEST_CASE("a stage without structure mass is refused: at depletion the vehicle would have no mass") {
+  post::Stage<> no_structure = two_engines();
+  no_structure.structure_mass = 0.0;
+  CHECK_THROWS_WITH_AS(simulator().run({{.name = "burn", .stage = no_structure, .end = {"propellant_mass", 0.0}}}),
+                       doctest::Contains("structure mass > 0 kg"), post::InputError);
+}

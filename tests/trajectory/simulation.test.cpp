@@ -334,5 +334,5 @@ TEST_CASE("bad input is refused with the phase, event and time") {
   auto massless = burn("time", 1.0);
   massless.stage->structure_mass = 0.0;
   massless.stage->propellant_mass = 0.0;
-  CHECK_THROWS_WITH_AS(sim.run({massless}), doctest::Contains("mass is not positive"), post::InputError);
+  CHECK_THROWS_WITH_AS(sim.run({massless}), doctest::Contains("structure mass is 0 kg"), post::InputError);
 }

@@ -125,6 +125,12 @@ class PhaseEngine {
   };
 
   void apply(const Phase& input, const EndCriterion<T>& end, Run& run, bool first) const;
+  /// The stage's propellant is gone at `run`'s point (to within the event tolerance): the mass
+  /// becomes the structure's and the engines stop.
+  static void deplete(Run& run) {
+    run.x.mass = run.active.stage.structure_mass;
+    detail::cut_engines(run.active);
+  }
   void fly(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Result& result,
            Run& run) const;
   void start_phase(const std::vector<Phase>& phases, std::size_t k, Result& result, Run& run) const;
@@ -212,7 +218,9 @@ auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std
     const auto& record = previous.events[e];
     run.x = record.before.state;
     run.t = record.before.variables.time;
-    if (record.source.interrupt) {
+    if (record.source.depletion) {
+      deplete(run);
+    } else if (record.source.interrupt) {
       replay(phases, current, run, [&] { begin_interrupt(phases, current, record.source, run); });
     } else {
       current = record.source.phase;
@@ -392,6 +400,11 @@ bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, 
   const FlightVariableInfo<T>& criterion = find_flight_variable<T>(end.variable);
   FlightVariables<T> now = variables(run.active, run.t, run.x);
   fire_met_interrupts(phases, k, options, run, result, now);
+  if (detail::burns(run.active) && now.propellant_mass <= T(options.event_tolerance)) {
+    // The phase starts at depletion (within the tolerance): the engines stop at once.
+    deplete(run);
+    now = variables(run.active, run.t, run.x);
+  }
   T g = now.*criterion.field - end.value;
   if (abs(g) <= T(options.event_tolerance)) return true;
   if (is_time(criterion.field) && g > T(0)) {
@@ -402,11 +415,15 @@ bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, 
   }
   std::size_t steps = 0;
   while (true) {
-    // The criteria this leg watches: the phase's end, then the armed interrupts.
+    // The criteria this leg watches: the phase's end, the armed interrupts, then the depletion
+    // of the stage's propellant while the engines burn.
     run.criteria.clear();
     run.criteria.push_back({criterion.field, end.value, g});
     for (const ArmedEvent& a : run.armed)
       run.criteria.push_back({a.criterion->field, value(phases, a), a.distance});
+    const std::size_t depletion = run.criteria.size();
+    if (detail::burns(run.active))
+      run.criteria.push_back({&FlightVariables<T>::propellant_mass, T(0), now.propellant_mass});
     Leg<D> leg{dynamics_, run.active, run.criteria, options, result.samples, result.phase_evaluations.back(),
                steps,     run.t,      run.x};
     // The integrator in force flies to the next event, statically typed within.
@@ -414,7 +431,14 @@ bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, 
         visit_model([&](const auto& integrator) { return fly_leg(leg, integrator, run.leg.step); }, run.leg.integrator);
     if (!event) return false;
     if (*event == 0) return true;
-    fire_interrupt(phases, k, *event - 1, run, result, Sample(result.samples.back()));
+    if (*event == depletion) {
+      Sample before = result.samples.back();
+      deplete(run);
+      result.events.push_back(
+          {"propellant depleted", {k, std::nullopt, 0, true}, std::move(before), sample(run.active, run.t, run.x)});
+    } else {
+      fire_interrupt(phases, k, *event - 1, run, result, Sample(result.samples.back()));
+    }
     now = variables(run.active, run.t, run.x);
     fire_met_interrupts(phases, k, options, run, result, now);
     g = now.*criterion.field - end.value;

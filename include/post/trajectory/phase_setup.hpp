@@ -65,6 +65,21 @@ void set_engines(PhaseData<T, Models>& active) {
   }
 }
 
+/// Whether the engines in force burn: some thrust or flow at full throttle.
+template <Scalar T, class Models>
+bool burns(const PhaseData<T, Models>& active) {
+  return active.rocket_mass_flow > T(0) || active.air_breathing_count > 0;
+}
+
+/// Cuts the engines in force: the stage's propellant is gone, so they give no thrust and no
+/// flow until an event gives propellant again.
+template <Scalar T, class Models>
+void cut_engines(PhaseData<T, Models>& active) {
+  active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
+  active.rocket_mass_flow = T(0);
+  active.air_breathing_count = 0;
+}
+
 /// The counted engines' share of the flow; constant between events when it is 1 or all are rockets.
 template <Scalar T, class Models>
 T counted_fraction(const PhaseData<T, Models>& active) {
@@ -162,8 +177,14 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
     }
     active.stage.structure_mass -= active.stage.propellant_mass;
   }
-  if (!(T(0) < x.mass)) throw InputError("the vehicle's mass is not positive", "give positive stage masses");
+  if (!(T(0) < active.stage.structure_mass)) {
+    std::ostringstream problem;
+    problem << "the stage's structure mass is " << active.stage.structure_mass
+            << " kg: the vehicle would have no mass when its propellant is gone";
+    throw InputError(problem.str(), "give the stage a structure mass > 0 kg (the mass without propellant)");
+  }
   set_engines(active);
+  if (!(x.mass > active.stage.structure_mass)) cut_engines(active);
   if (input.propellant_engines) active.propellant_engines = *input.propellant_engines;
   active.consumed_at_event = input.propellant_consumed ? *input.propellant_consumed : consumed;
   if (!isfinite(active.consumed_at_event))

@@ -22,11 +22,13 @@ struct TrajectorySample {
 };
 
 /// \brief Which input an event applied: the start of phase `phase`, or interrupt `interrupt` of
-/// that phase's list at its value number `value`.
+/// that phase's list at its value number `value`; or, when `depletion`, none: the stage's
+/// propellant ran out in phase `phase`, and its engines stopped.
 struct EventSource {
   std::size_t phase = 0;
   std::optional<std::size_t> interrupt;
   std::size_t value = 0;
+  bool depletion = false;
 };
 
 /// \brief An event: its name (the phase it starts, or the interrupt's), what it applied, and
