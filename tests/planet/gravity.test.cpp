@@ -1,5 +1,6 @@
 #include <post/planet/concepts.hpp>
 #include <post/planet/gravity.hpp>
+#include <post/planet/point_mass_gravity.hpp>
 #include <post/planet/presets.hpp>
 
 #include <cmath>
@@ -88,7 +89,21 @@ TEST_CASE("unusable gravity constants are rejected") {
   CHECK_THROWS_WITH_AS(post::ZonalGravity<double>(-1.0, 6.4e6), doctest::Contains("positive mu"), post::InputError);
   CHECK_THROWS_AS(post::ZonalGravity<double>(3.9e14, 6.4e6, NAN), post::InputError);
   const auto g = post::planets::wgs84().gravity();
-  CHECK_THROWS_WITH_AS(g.acceleration(post::Vector3<post::Eci>()), doctest::Contains("away from the centre"),
-                       post::DomainError);
+  CHECK_THROWS_WITH_AS(g.acceleration(post::Vector3<post::Eci>()), doctest::Contains("not defined"), post::DomainError);
   CHECK_THROWS_AS(g.potential(post::Vector3<post::Eci>(NAN, 0, 0)), post::DomainError);
+}
+
+TEST_CASE("the zonal field is an exterior field: it is refused deep inside the planet, the point mass at its centre") {
+  // Half the reference radius is the deepest the zonal series is evaluated; a metre from the
+  // centre it once returned -4e14 m/s^2.
+  const auto g = post::planets::wgs84().gravity();
+  const double half = 0.5 * 6378137.0;
+  CHECK(std::isfinite(g.acceleration(post::Vector3<post::Eci>(1.001 * half, 0.0, 0.0)).norm()));
+  CHECK_THROWS_WITH_AS(g.acceleration(post::Vector3<post::Eci>(1.0, 0.0, 0.0)),
+                       doctest::Contains("must be finite and above"), post::DomainError);
+  CHECK_THROWS_AS(g.potential(post::Vector3<post::Eci>(0.0, 0.0, 0.999 * half)), post::DomainError);
+  const post::PointMassGravity<> point(3.986004418e14);
+  CHECK(point.acceleration(post::Vector3<post::Eci>(1.0, 0.0, 0.0)).norm() == doctest::Approx(3.986004418e14));
+  CHECK_THROWS_WITH_AS(point.acceleration(post::Vector3<post::Eci>()), doctest::Contains("away from the centre"),
+                       post::DomainError);
 }

@@ -23,7 +23,8 @@ Simulator simulator() {
 
 constexpr double kPitchRate = -0.002;  // rad/s
 
-/// Pitch over at kPitchRate from vertical, in mode 1; in mode 2, also at half throttle.
+/// Pitch over at kPitchRate from vertical, in mode 1; in mode 2, also at half throttle (which
+/// still lifts the vehicle: below its weight it would sink, and the run end at the surface).
 struct PitchOver {
   post::GuidanceCommand<> operator()(const post::GuidanceInput<>& in) const {
     const double y = in.variables.time_since_event;
@@ -37,7 +38,7 @@ struct PitchOver {
 
 std::vector<post::PhaseInput<>> burn(std::optional<int> guidance) {
   return {{.name = "burn",
-           .stage = post::Stage<>{2.0e4, 8.0e4, {post::RocketEngine<>{2.0e6, 300.0, 1.0}}},
+           .stage = post::Stage<>{2.0e4, 8.0e4, {post::RocketEngine<>{3.0e6, 300.0, 1.0}}},
            .pitch = post::SteeringPolynomial<>{0.0, {guidance ? 0.0 : kPitchRate, 0.0, 0.0}},
            .guidance = guidance,
            .step = 1.0,

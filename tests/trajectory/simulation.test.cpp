@@ -275,9 +275,9 @@ TEST_CASE("the air-relative velocity includes the wind (seed eq. 4)") {
   }
 }
 
-TEST_CASE("a step that leaves the altitude bounds ends the run with the reason") {
+TEST_CASE("reaching an altitude bound ends the run there, with the reason") {
   // Straight up for 20 s on the spherical Earth, then a coast that would last an hour: the
-  // vehicle falls back through the 1000 km floor well before.
+  // vehicle falls back to the 1000 km floor well before, and stops on it.
   auto earth = post::planets::spherical_earth();
   earth.rotation_rate = 0.0;
   post::SimulationOptions bounded;
@@ -285,11 +285,39 @@ TEST_CASE("a step that leaves the altitude bounds ends the run with the reason")
   const post::PhaseInput<> coast{
       .name = "coast", .engines = std::vector<post::Engine<>>{}, .end = {"time_since_event", 3600.0}};
   const auto result = simulator(earth, 1.0e6 + 1.0).run({burn("time", 20.0), coast}, bounded);
-  CHECK(result.termination.find("left the bounds") != std::string::npos);
-  CHECK(result.termination.find("phase coast") != std::string::npos);
-  CHECK(result.final.variables.altitude < 1.0e6);
+  CHECK(result.termination.find("reached its lower bound of 1e+06 m in phase coast") != std::string::npos);
+  CHECK(result.final.variables.altitude == doctest::Approx(1.0e6).epsilon(1e-14));
   CHECK(result.final.variables.time < 3600.0);
   CHECK(simulator().run({burn("time", 1.0)}).termination.empty());
+}
+
+TEST_CASE("the surface ends a run by default: a fall in a vacuum stops at impact") {
+  // Dropped from 10 km over a spherical Earth that does not turn, with no atmosphere: the fall
+  // once went through the centre and out at 127 km/s. It stops at the surface (1 mm below it,
+  // the default bound), after the free-fall time of the inverse-square field.
+  auto earth = post::planets::spherical_earth();
+  earth.rotation_rate = 0.0;
+  const double mu = earth.gravitational_parameter, r0 = earth.equatorial_radius + 1.0e4, r1 = earth.equatorial_radius - 1.0e-3;
+  // Radial fall from rest at r0 (Kepler's degenerate ellipse): t = sqrt(r0^3 / 2 mu) (sqrt(x (1 - x)) + acos(sqrt(x))),
+  // x = r1 / r0.
+  const double x = r1 / r0;
+  const double fall_time = std::sqrt(r0 * r0 * r0 / (2.0 * mu)) * (std::sqrt(x * (1.0 - x)) + std::acos(std::sqrt(x)));
+  const post::Stage<> inert{1000.0, 0.0, {}, std::nullopt};
+  const auto result = simulator(earth, 1.0e4).run({{.name = "fall", .stage = inert, .end = {"time", 3600.0}}});
+  CHECK(result.termination.find("(the surface: impact) in phase fall") != std::string::npos);
+  CHECK(result.final.variables.altitude == doctest::Approx(-1.0e-3).epsilon(1e-6));
+  CHECK(result.final.variables.time == doctest::Approx(fall_time).epsilon(1e-9));
+}
+
+TEST_CASE("a start below the surface or beyond the planet's centre is refused") {
+  const post::PhaseInput<> phase = burn("time", 1.0);
+  CHECK_THROWS_WITH_AS(simulator(free_space(), -100.0).run({phase}),
+                       doctest::Contains("starts at an altitude of -100 m, outside the bounds"), post::InputError);
+  CHECK_THROWS_WITH_AS(simulator(free_space(), -1.3e7), doctest::Contains("deeper than the planet's centre"),
+                       post::InputError);
+  post::SimulationOptions underground;
+  underground.min_altitude = -1.0e3;
+  CHECK(simulator(free_space(), -100.0).run({phase}, underground).termination.empty());
 }
 
 TEST_CASE("bad input is refused with the phase, event and time") {

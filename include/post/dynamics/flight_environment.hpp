@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <concepts>
+#include <sstream>
 #include <utility>
 
+#include "post/core/error.hpp"
 #include "post/core/frames.hpp"
 #include "post/core/rotation.hpp"
 #include "post/core/scalar.hpp"
@@ -41,7 +43,15 @@ class FlightEnvironment {
         site_(site.validate()),
         C_launch_eci_(launch_from_eci(ellipsoid_.geodetic_latitude_on_surface(site.geocentric_latitude), site.longitude,
                                       site.azimuth)),
-        range_(RangeReference<T>::through(site.geocentric_latitude, site.longitude, site.relative_heading)) {}
+        range_(RangeReference<T>::through(site.geocentric_latitude, site.longitude, site.relative_heading)) {
+    const T surface = ellipsoid_.surface_radius(site_.geocentric_latitude);
+    if (!(surface + site_.altitude > T(0))) {
+      std::ostringstream problem;
+      problem << "the launch site's altitude of " << site_.altitude << " m is deeper than the planet's centre ("
+              << surface << " m below the surface there)";
+      throw InputError(problem.str(), "give the site's altitude above the surface, in m");
+    }
+  }
 
   const Planet<T>& planet() const { return planet_; }
   const A& atmosphere() const { return atmosphere_; }

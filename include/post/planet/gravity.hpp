@@ -24,7 +24,8 @@ namespace post {
 /// G_z = -mu / r^3 [ (1 + J R^2 (3 - 5 Z^2)) z + H R^3 / r (6 z^2 - 7 z^2 Z^2 - 3/5 r^2)
 ///                   + D R^4 (15/7 - 10 Z^2 + 9 Z^4) z ].
 /// ```
-/// It is the gradient of `potential`. With J2 = J3 = J4 = 0 it is the point mass. The field is
+/// It is the gradient of `potential`. With J2 = J3 = J4 = 0 it is the point mass. It is an
+/// exterior field: evaluated closer to the centre than R_E / 2 it throws `DomainError`. The field is
 /// the same in every planet-centered frame whose z axis is the spin axis (ECI and ECR).
 template <Scalar T>
 class ZonalGravity {
@@ -56,7 +57,7 @@ class ZonalGravity {
   Vector3<F, T> acceleration(const Vector3<F, T>& r) const {
     using std::sqrt;
     const T r2 = r.squared_norm();
-    detail::require_outside_centre(r2, "zonal gravity");
+    detail::require_outside(r2, deepest_r2(), "zonal gravity");
     const T r1 = sqrt(r2);
     const T Z = r.z() / r1;
     const T Z2 = Z * Z;
@@ -84,7 +85,7 @@ class ZonalGravity {
   /// polynomials `P2 = (3Z^2 - 1)/2`, `P3 = (5Z^3 - 3Z)/2`, `P4 = (35Z^4 - 30Z^2 + 3)/8`.
   template <PolarAxisFrame F>
   T potential(const Vector3<F, T>& r) const {
-    detail::require_outside_centre(r.squared_norm(), "zonal gravity");
+    detail::require_outside(r.squared_norm(), deepest_r2(), "zonal gravity");
     const T r1 = r.norm();
     const T Z = r.z() / r1;
     const T Z2 = Z * Z;
@@ -96,6 +97,11 @@ class ZonalGravity {
   }
 
  private:
+  /// The series is the field outside the planet; it is evaluated down to half the reference
+  /// radius (a trajectory that the altitude bound lets below the surface still flies), not deeper,
+  /// where no exterior expansion applies.
+  T deepest_r2() const { return T(0.25) * radius_ * radius_; }
+
   T mu_;
   T radius_;
   T j2_;

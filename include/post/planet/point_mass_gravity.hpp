@@ -31,19 +31,20 @@ class PointMassGravity {
 
   const T& gravitational_parameter() const { return mu_; }
 
-  /// \brief `-mu r / |r|^3` (m/s^2) at `r` (m), frame `F`.
+  /// \brief `-mu r / |r|^3` (m/s^2) at `r` (m), frame `F`: the field of a point mass, or of a
+  /// sphere outside it, defined everywhere but at the centre (`DomainError` there).
   template <PolarAxisFrame F>
   Vector3<F, T> acceleration(const Vector3<F, T>& r) const {
     using std::sqrt;
     const T r2 = r.squared_norm();
-    detail::require_outside_centre(r2, "point-mass gravity");
+    detail::require_outside(r2, T(0), "point-mass gravity");
     return r * (-mu_ / (r2 * sqrt(r2)));
   }
 
   /// \brief `mu / |r|` (m^2/s^2).
   template <PolarAxisFrame F>
   T potential(const Vector3<F, T>& r) const {
-    detail::require_outside_centre(r.squared_norm(), "point-mass gravity");
+    detail::require_outside(r.squared_norm(), T(0), "point-mass gravity");
     return mu_ / r.norm();
   }
 

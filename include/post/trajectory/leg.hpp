@@ -3,7 +3,7 @@
 /// \brief A leg: the integration between two events, for any dynamics. It watches criteria
 /// (dictionary fields and their target values), lands steps on criteria in time, locates the
 /// earliest crossing in a step by the secant time-to-go iteration (seed eq. 30), records a sample
-/// after every step, and stops at the first event or where a step leaves the altitude bounds.
+/// after every step, and stops at the first event.
 /// The integrators' loops (leg_integrators.hpp) are written over this.
 
 #include <cmath>
@@ -68,9 +68,8 @@ struct Leg {
   }
 };
 
-/// \brief How a leg ended: at criterion `event` (0: the phase's end), or, with none, where a
-/// step left the altitude bounds.
-using LegEnd = std::optional<std::size_t>;
+/// \brief How a leg ended: at which criterion (0: the phase's end).
+using LegEnd = std::size_t;
 
 namespace detail {
 
@@ -119,7 +118,7 @@ void require_finite(const State& x, double t) {
 /// `landing` criterion, or a sign change located by the secant iteration on `state_at(c)`, the
 /// state a time `c` into the step from a retaken step or the dense output), records the sample at
 /// the step's end or at the event, and moves the leg there. Returns the leg's end when the step
-/// ends on an event or leaves the altitude bounds, else nothing.
+/// ends on an event, else nothing.
 template <class Leg, class StateAt>
 std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optional<std::size_t> landing,
                                   const typename Leg::State& next, const StateAt& state_at) {
@@ -160,13 +159,8 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
   if (first.which) end_sample = {leg.variables(leg.t + first.h, first.at), first.at};
   leg.t += first.which ? first.h : h;
   leg.x = first.which ? first.at : next;
-  const T altitude = end_sample.variables.altitude;
   leg.samples.push_back(std::move(end_sample));
-  if (to_double(altitude) < leg.options.min_altitude || to_double(altitude) > leg.options.max_altitude) {
-    return LegEnd();
-  }
-  if (first.which) return first.which;
-  return std::nullopt;
+  return first.which;
 }
 
 }  // namespace post

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -142,8 +143,8 @@ class PhaseEngine {
                       Sample before) const;
   void fire_met_interrupts(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Run& run,
                            Result& result, FlightVariables<T>& now) const;
-  bool fly_phase(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options, Run& run,
-                 Result& result) const;
+  std::optional<double> fly_phase(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options,
+                                  Run& run, Result& result) const;
 
   FlightVariables<T> variables(const PhaseData& active, const T& t, const State& x) const {
     FlightVariables<T> v;
@@ -264,11 +265,11 @@ void PhaseEngine<D>::fly(const std::vector<Phase>& phases, std::size_t k, const 
     where.phase = phase_name(phases, k);
     try {
       start_phase(phases, k, result, run);
-      if (!fly_phase(phases, k, options, run, result)) {
+      if (const std::optional<double> bound = fly_phase(phases, k, options, run, result)) {
         std::ostringstream reason;
-        reason << "altitude " << result.samples.back().variables.altitude << " m left the bounds ["
-               << options.min_altitude << ", " << options.max_altitude << "] m in phase " << where.phase
-               << " at t = " << run.t << " s";
+        reason << "the altitude reached its " << (*bound == options.min_altitude ? "lower" : "upper") << " bound of "
+               << *bound << " m" << (*bound == SimulationOptions{}.min_altitude ? " (the surface: impact)" : "")
+               << " in phase " << where.phase << " at t = " << run.t << " s";
         result.termination = reason.str();
         break;
       }
@@ -391,14 +392,21 @@ void PhaseEngine<D>::fire_met_interrupts(const std::vector<Phase>& phases, std::
 }
 
 /// Integrates phase `k` until its end criterion is met, firing the interrupts met on the way;
-/// leaves `run` at the end event. Returns false when a step ends outside the altitude bounds.
+/// leaves `run` at the end event. Returns the altitude bound (m) when the flight reaches one
+/// first, and stops there.
 template <Dynamics D>
-bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, const SimulationOptions& options,
-                               Run& run, Result& result) const {
+std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k,
+                                                const SimulationOptions& options, Run& run, Result& result) const {
   using std::abs;
   const EndCriterion<T>& end = phases[k].end;
   const FlightVariableInfo<T>& criterion = find_flight_variable<T>(end.variable);
   FlightVariables<T> now = variables(run.active, run.t, run.x);
+  if (!(to_double(now.altitude) >= options.min_altitude && to_double(now.altitude) <= options.max_altitude)) {
+    std::ostringstream problem;
+    problem << "the phase starts at an altitude of " << now.altitude << " m, outside the bounds ["
+            << options.min_altitude << ", " << options.max_altitude << "] m (the lower one the surface by default)";
+    throw InputError(problem.str(), "start above the surface, or change SimulationOptions::min_altitude");
+  }
   fire_met_interrupts(phases, k, options, run, result, now);
   if (detail::burns(run.active) && now.propellant_mass <= T(options.event_tolerance)) {
     // The phase starts at depletion (within the tolerance): the engines stop at once.
@@ -406,7 +414,7 @@ bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, 
     now = variables(run.active, run.t, run.x);
   }
   T g = now.*criterion.field - end.value;
-  if (abs(g) <= T(options.event_tolerance)) return true;
+  if (abs(g) <= T(options.event_tolerance)) return std::nullopt;
   if (is_time(criterion.field) && g > T(0)) {
     std::ostringstream problem;
     problem << "the phase ends at " << criterion.name << " = " << end.value << " s, which has already passed ("
@@ -424,25 +432,29 @@ bool PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases, std::size_t k, 
     const std::size_t depletion = run.criteria.size();
     if (detail::burns(run.active))
       run.criteria.push_back({&FlightVariables<T>::propellant_mass, T(0), now.propellant_mass});
+    // And the altitude bounds.
+    const std::size_t bounds = run.criteria.size();
+    for (const double bound : {options.min_altitude, options.max_altitude})
+      run.criteria.push_back({&FlightVariables<T>::altitude, T(bound), now.altitude - T(bound)});
     Leg<D> leg{dynamics_, run.active, run.criteria, options, result.samples, result.phase_evaluations.back(),
                steps,     run.t,      run.x};
     // The integrator in force flies to the next event, statically typed within.
     const LegEnd event =
         visit_model([&](const auto& integrator) { return fly_leg(leg, integrator, run.leg.step); }, run.leg.integrator);
-    if (!event) return false;
-    if (*event == 0) return true;
-    if (*event == depletion) {
+    if (event == 0) return std::nullopt;
+    if (event >= bounds) return event == bounds ? options.min_altitude : options.max_altitude;
+    if (event == depletion) {
       Sample before = result.samples.back();
       deplete(run);
       result.events.push_back(
           {"propellant depleted", {k, std::nullopt, 0, true}, std::move(before), sample(run.active, run.t, run.x)});
     } else {
-      fire_interrupt(phases, k, *event - 1, run, result, Sample(result.samples.back()));
+      fire_interrupt(phases, k, event - 1, run, result, Sample(result.samples.back()));
     }
     now = variables(run.active, run.t, run.x);
     fire_met_interrupts(phases, k, options, run, result, now);
     g = now.*criterion.field - end.value;
-    if (abs(g) <= T(options.event_tolerance)) return true;
+    if (abs(g) <= T(options.event_tolerance)) return std::nullopt;
   }
 }
 

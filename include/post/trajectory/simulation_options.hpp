@@ -15,8 +15,11 @@ namespace post {
 struct SimulationOptions {
   double max_time = 1.0e5;          ///< s; reaching it before the last event is an error
   double event_tolerance = 1.0e-8;  ///< |criterion - value| at an event, in the criterion's SI unit
-  /// Altitude bounds, m: a step that ends outside them ends the run (`SimulationResult::termination`).
-  double min_altitude = -std::numeric_limits<double>::infinity();
+  /// Altitude bounds, m: reaching one ends the run there, located like an event, with the reason
+  /// in `SimulationResult::termination`. The lower bound is the surface by default (impact), 1 mm
+  /// below it so that a start on the surface is above it despite rounding; -infinity flies
+  /// through the ground, where the models have no meaning.
+  double min_altitude = -1.0e-3;
   double max_altitude = std::numeric_limits<double>::infinity();
   std::size_t max_steps = 10'000'000;  ///< per phase; more is an error
 

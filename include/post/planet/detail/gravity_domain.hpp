@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// \brief The domain check the gravity models share: a field is defined away from the centre.
+/// \brief The domain check the gravity models share: a field is defined outside a radius (the
+/// centre for a point mass, deep inside the planet for a zonal series).
 
 #include <cmath>
 #include <sstream>
@@ -12,18 +13,23 @@
 namespace post::detail {
 
 template <Scalar T>
-[[noreturn, gnu::cold, gnu::noinline]] void reject_gravity_position(const T& r2, std::string_view model) {
+[[noreturn, gnu::cold, gnu::noinline]] void reject_gravity_position(const T& r2, const T& r2_min,
+                                                                    std::string_view model) {
+  using std::sqrt;
   std::ostringstream problem;
-  problem << "gravity evaluated at a position with |r|^2 = " << r2 << " m^2";
-  throw DomainError(problem.str(), "check the state: the field is defined away from the centre, at finite r",
+  problem << "gravity evaluated at |r| = " << sqrt(r2) << " m, where the model is not defined (|r| must be finite and "
+          << (r2_min > T(0) ? "above " : "away from the centre, ") << sqrt(r2_min) << " m)";
+  throw DomainError(problem.str(),
+                    "check the state: a trajectory below the surface has impacted (SimulationOptions::min_altitude "
+                    "stops it there by default)",
                     ErrorLocation::in_model(std::string(model)));
 }
 
-/// \brief Throws `DomainError` unless `|r|^2` is positive and finite.
+/// \brief Throws `DomainError` unless `|r|^2` is finite and above `r2_min` (m^2).
 template <Scalar T>
-void require_outside_centre(const T& r2, std::string_view model) {
+void require_outside(const T& r2, const T& r2_min, std::string_view model) {
   using std::isfinite;
-  if (!(T(0) < r2 && isfinite(r2))) reject_gravity_position(r2, model);
+  if (!(r2_min < r2 && isfinite(r2))) reject_gravity_position(r2, r2_min, model);
 }
 
 }  // namespace post::detail
