@@ -54,6 +54,17 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_ssto_entry_files COMMAND ssto_entry --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ssto_entry_output)
   set_tests_properties(example_ssto_entry_files PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*run_2_departure/search.json.*wrote .*profile.csv")
-  add_test(NAME example_ascent_optimization_bad_threads COMMAND ascent_optimization --threads two)
-  set_tests_properties(example_ascent_optimization_bad_threads PROPERTIES WILL_FAIL TRUE)
+  # Bad command lines and unwritable folders are reported errors (exit 1 or 2), never crashes or
+  # false "wrote" lines.
+  set(expect_error ${PROJECT_SOURCE_DIR}/tests/support/expect_error.cmake)
+  foreach(threads two 99999999999999999999 0)
+    add_test(NAME example_ascent_optimization_threads_${threads}
+      COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:ascent_optimization>;--threads;${threads}"
+        "-DEXPECT=--threads needs a positive whole number, not '${threads}'" -P ${expect_error})
+  endforeach()
+  foreach(example sample_ascent atmosphere_profile entry_targeting)
+    add_test(NAME example_${example}_unwritable_folder
+      COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${example}>;--output-dir;/proc"
+        "-DEXPECT=cannot write /proc/[a-z0-9_]+\\.(csv|gp)" -P ${expect_error})
+  endforeach()
 endif()

@@ -11,13 +11,14 @@
 #include <post/core/units.hpp>
 #include <post/io/print_block.hpp>
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <system_error>
 
 #include "ascent_optimization_case.hpp"
 #include "example_output.hpp"
@@ -69,26 +70,24 @@ void print_json(const post::SearchResult& result, const Problem& problem) {
 int write_outputs(const post::SearchResult& result, const Problem& problem, const std::filesystem::path& folder) {
   example::write_search(folder, result, problem, "burnout_weight_lb", kPoundForce);
   const post::SimulationResult<> optimal = problem.evaluate(result.controls).result;
-  {
-    std::ofstream csv(folder / "profile.csv");
+  example::write_reported(folder / "profile.csv", [&](std::ostream& csv) {
     post::write_profile(csv, optimal,
                         {.variables = {"time", "altitude", "inertial_speed", "inertial_flight_path_angle", "mach",
                                        "dynamic_pressure", "throttle", "weight", "pitch", "angle_of_attack"}});
-  }
-  std::cout << "wrote " << (folder / "profile.csv").string() << '\n';
-  std::ofstream script(folder / "ascent_optimization.gp");
-  script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'ascent_optimization.png'\n"
-            "set datafile separator ','\nset grid\nset key off\n"
-            "set multiplot layout 2,2 title 'Example 1: maximum burnout weight (projected gradient)'\n"
-            "set xlabel 'iteration'\nset ylabel 'burnout weight, lb'\n"
-            "plot 'iterations.csv' every ::1 using 1:3 with linespoints lw 2 pt 7\n"
-            "set ylabel 'P2 (constraint error)'\nset logscale y\n"
-            "plot 'iterations.csv' every ::1 using 1:($4 > 0 ? $4 : 1e-20) with linespoints lw 2 pt 7\n"
-            "unset logscale y\nset xlabel 'time, s'\nset ylabel 'altitude, ft'\n"
-            "plot 'profile.csv' every ::1 using 1:2 with lines lw 2\n"
-            "set ylabel 'pitch angle, deg'\nplot 'profile.csv' every ::1 using 1:9 with lines lw 2\n"
-            "unset multiplot\n";
-  script.close();
+  });
+  example::write_checked(folder / "ascent_optimization.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'ascent_optimization.png'\n"
+              "set datafile separator ','\nset grid\nset key off\n"
+              "set multiplot layout 2,2 title 'Example 1: maximum burnout weight (projected gradient)'\n"
+              "set xlabel 'iteration'\nset ylabel 'burnout weight, lb'\n"
+              "plot 'iterations.csv' every ::1 using 1:3 with linespoints lw 2 pt 7\n"
+              "set ylabel 'P2 (constraint error)'\nset logscale y\n"
+              "plot 'iterations.csv' every ::1 using 1:($4 > 0 ? $4 : 1e-20) with linespoints lw 2 pt 7\n"
+              "unset logscale y\nset xlabel 'time, s'\nset ylabel 'altitude, ft'\n"
+              "plot 'profile.csv' every ::1 using 1:2 with lines lw 2\n"
+              "set ylabel 'pitch angle, deg'\nplot 'profile.csv' every ::1 using 1:9 with lines lw 2\n"
+              "unset multiplot\n";
+  });
   return example::draw(folder, "ascent_optimization.gp", "ascent_optimization.png");
 }
 
@@ -108,8 +107,11 @@ int main(int argc, char** argv) {
       line, [&](const std::string& argument, const auto& next) {
         if (argument != "--threads") return false;
         const auto n = next();
-        const bool whole = n && !n->empty() && n->find_first_not_of("0123456789") == std::string::npos;
-        threads = whole ? std::stoul(*n) : 0;
+        threads = 0;
+        if (n) {
+          const auto [end, error] = std::from_chars(n->data(), n->data() + n->size(), threads);
+          if (error != std::errc() || end != n->data() + n->size()) threads = 0;
+        }
         if (threads == 0) {
           std::cerr << "ascent_optimization: --threads needs a positive whole number, not '" << n.value_or("") << "'\n";
           bad_threads = true;

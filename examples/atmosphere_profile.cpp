@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -92,40 +91,38 @@ int write_profiles(const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
   for (const auto& named : models()) {
     const Model model = named.make();
-    const auto path = folder / (std::string(named.name) + ".csv");
-    std::ofstream csv(path);
-    csv << "altitude_m,temperature_K,pressure_Pa,density_kg_m3,speed_of_sound_m_s\n";
-    const double step = named.plot_top_m > 100e3 ? 1000.0 : 250.0;
-    for (double h = 0.0; h <= named.plot_top_m + 1e-6; h += step) {
-      const auto s = evaluate(model, h);
-      csv << h << ',' << s.temperature << ',' << s.pressure << ',' << s.density << ',' << s.speed_of_sound << '\n';
-    }
-    std::cout << "wrote " << path.string() << '\n';
+    example::write_reported(folder / (std::string(named.name) + ".csv"), [&](std::ostream& csv) {
+      csv << "altitude_m,temperature_K,pressure_Pa,density_kg_m3,speed_of_sound_m_s\n";
+      const double step = named.plot_top_m > 100e3 ? 1000.0 : 250.0;
+      for (double h = 0.0; h <= named.plot_top_m + 1e-6; h += step) {
+        const auto s = evaluate(model, h);
+        csv << h << ',' << s.temperature << ',' << s.pressure << ',' << s.density << ',' << s.speed_of_sound << '\n';
+      }
+    });
   }
-  const auto script_path = folder / "atmospheres.gp";
-  std::ofstream script(script_path);
-  script << "set terminal pngcairo size 1400,1000 font ',11'\n"
-            "set output 'atmospheres.png'\n"
-            "set datafile separator ','\n"
-            "set key bottom right\nset grid\nset ylabel 'geometric altitude, km'\n"
-            "set multiplot layout 2,2 title 'post atmosphere models'\n";
-  // Temperature and speed of sound up to 150 km, where the models differ; p and rho to the top.
-  const char* panels[4][3] = {{"2", "temperature, K", "set yrange [0:150]\nset xrange [150:1000]\n"},
-                              {"3", "pressure, Pa", "set logscale x\nset format x '10^{%L}'\n"},
-                              {"4", "density, kg/m^3", "set logscale x\nset format x '10^{%L}'\n"},
-                              {"5", "speed of sound, m/s", "set yrange [0:150]\nset xrange [250:650]\n"}};
-  for (const auto& panel : panels) {
-    script << "unset logscale\nset format x '%g'\nset xrange [*:*]\nset yrange [*:*]\n"
-           << panel[2] << "set xlabel '" << panel[1] << "'\nplot ";
-    for (std::size_t i = 0; i < models().size(); ++i) {
-      const auto name = std::string(models()[i].name);
-      script << (i ? ", " : "") << "'" << name << ".csv' every ::1 using " << panel[0]
-             << ":($1/1000) with lines lw 2 title '" << name << "'";
+  example::write_checked(folder / "atmospheres.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1400,1000 font ',11'\n"
+              "set output 'atmospheres.png'\n"
+              "set datafile separator ','\n"
+              "set key bottom right\nset grid\nset ylabel 'geometric altitude, km'\n"
+              "set multiplot layout 2,2 title 'post atmosphere models'\n";
+    // Temperature and speed of sound up to 150 km, where the models differ; p and rho to the top.
+    const char* panels[4][3] = {{"2", "temperature, K", "set yrange [0:150]\nset xrange [150:1000]\n"},
+                                {"3", "pressure, Pa", "set logscale x\nset format x '10^{%L}'\n"},
+                                {"4", "density, kg/m^3", "set logscale x\nset format x '10^{%L}'\n"},
+                                {"5", "speed of sound, m/s", "set yrange [0:150]\nset xrange [250:650]\n"}};
+    for (const auto& panel : panels) {
+      script << "unset logscale\nset format x '%g'\nset xrange [*:*]\nset yrange [*:*]\n"
+             << panel[2] << "set xlabel '" << panel[1] << "'\nplot ";
+      for (std::size_t i = 0; i < models().size(); ++i) {
+        const auto name = std::string(models()[i].name);
+        script << (i ? ", " : "") << "'" << name << ".csv' every ::1 using " << panel[0]
+               << ":($1/1000) with lines lw 2 title '" << name << "'";
+      }
+      script << '\n';
     }
-    script << '\n';
-  }
-  script << "unset multiplot\n";
-  script.close();
+    script << "unset multiplot\n";
+  });
   return example::draw(folder, "atmospheres.gp", "atmospheres.png");
 }
 

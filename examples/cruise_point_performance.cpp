@@ -10,7 +10,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -53,30 +52,28 @@ void print_json(const post::SearchResult& result, const Problem& problem, const 
 
 int write_outputs(const post::SearchResult& result, const Problem& problem, const std::filesystem::path& folder) {
   example::write_search(folder, result, problem, "cruise_speed_ft_s", kFoot);
-  {
-    std::ofstream csv(folder / "envelope.csv");
+  example::write_reported(folder / "envelope.csv", [&](std::ostream& csv) {
     csv << "altitude_ft,max_cruise_speed_ft_s,alpha_deg\n";
     for (double altitude = 50000.0; altitude <= 90000.0; altitude += 2000.0) {
       const double speed = max_cruise_speed(problem, altitude);
       csv << altitude << ',' << example::shortest(speed) << ','
           << example::shortest(trim(problem, altitude, speed).alpha_deg) << '\n';
     }
-  }
-  std::cout << "wrote " << (folder / "envelope.csv").string() << '\n';
-  std::ofstream script(folder / "cruise_point_performance.gp");
-  script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'cruise_point_performance.png'\n"
-            "set datafile separator ','\nset grid\n"
-            "set multiplot layout 2,2 title 'Example 4: maximum cruise speed of a hypersonic aircraft'\n"
-            "set xlabel 'speed, ft/s'\nset ylabel 'altitude, ft'\nset key bottom left\n"
-            "plot 'envelope.csv' every ::1 using 2:1 with lines lw 2 title 'cruise envelope (bisections)', "
-            "'iterations.csv' every ::1 using 3:9 with linespoints pt 7 title 'search'\n"
-            "set key off\nset xlabel 'iteration'\nset ylabel 'cruise speed, ft/s'\n"
-            "plot 'iterations.csv' every ::1 using 1:3 with linespoints lw 2 pt 7\n"
-            "set ylabel 'P2 (constraint error)'\nset logscale y\n"
-            "plot 'iterations.csv' every ::1 using 1:($4 > 0 ? $4 : 1e-20) with linespoints lw 2 pt 7\n"
-            "unset logscale y\nset ylabel 'CTHA, deg'\n"
-            "plot 'iterations.csv' every ::1 using 1:5 with points pt 7 ps 1.5\nunset multiplot\n";
-  script.close();
+  });
+  example::write_checked(folder / "cruise_point_performance.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'cruise_point_performance.png'\n"
+              "set datafile separator ','\nset grid\n"
+              "set multiplot layout 2,2 title 'Example 4: maximum cruise speed of a hypersonic aircraft'\n"
+              "set xlabel 'speed, ft/s'\nset ylabel 'altitude, ft'\nset key bottom left\n"
+              "plot 'envelope.csv' every ::1 using 2:1 with lines lw 2 title 'cruise envelope (bisections)', "
+              "'iterations.csv' every ::1 using 3:9 with linespoints pt 7 title 'search'\n"
+              "set key off\nset xlabel 'iteration'\nset ylabel 'cruise speed, ft/s'\n"
+              "plot 'iterations.csv' every ::1 using 1:3 with linespoints lw 2 pt 7\n"
+              "set ylabel 'P2 (constraint error)'\nset logscale y\n"
+              "plot 'iterations.csv' every ::1 using 1:($4 > 0 ? $4 : 1e-20) with linespoints lw 2 pt 7\n"
+              "unset logscale y\nset ylabel 'CTHA, deg'\n"
+              "plot 'iterations.csv' every ::1 using 1:5 with points pt 7 ps 1.5\nunset multiplot\n";
+  });
   return example::draw(folder, "cruise_point_performance.gp", "cruise_point_performance.png");
 }
 

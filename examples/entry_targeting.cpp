@@ -11,7 +11,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -53,8 +52,7 @@ void print_json(const post::SearchResult& result, const Problem& problem) {
 
 int write_outputs(const post::SearchResult& result, const Problem& problem, const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
-  {
-    std::ofstream csv(folder / "iterations.csv");
+  example::write_reported(folder / "iterations.csv", [&](std::ostream& csv) {
     csv << "iteration,p2,scaled_step,runs";
     for (std::size_t j = 0; j < problem.control_count(); ++j)
       csv << ',' << problem.control_name(j);
@@ -65,26 +63,23 @@ int write_outputs(const post::SearchResult& result, const Problem& problem, cons
         csv << ',' << example::shortest(u);
       csv << '\n';
     }
-  }
-  std::cout << "wrote " << (folder / "iterations.csv").string() << '\n';
-  {
-    std::ofstream csv(folder / "profile.csv");
+  });
+  example::write_reported(folder / "profile.csv", [&](std::ostream& csv) {
     post::write_profile(csv, problem.evaluate(result.controls).result,
                         {.variables = {"time", "altitude", "relative_speed", "geocentric_latitude", "longitude",
                                        "relative_flight_path_angle", "dynamic_pressure", "sensed_acceleration"},
                          .units = post::UnitSystem::metric});
-  }
-  std::cout << "wrote " << (folder / "profile.csv").string() << '\n';
-  std::ofstream script(folder / "entry_targeting.gp");
-  script << "set terminal pngcairo size 1400,600 font ',11'\nset output 'entry_targeting.png'\n"
-            "set datafile separator ','\nset grid\nset key off\n"
-            "set multiplot layout 1,2 title 'Entry targeted to (40 N, 70 W) by flight-path angle and heading'\n"
-            "set xlabel 'longitude, deg'\nset ylabel 'geocentric latitude, deg'\n"
-            "plot 'profile.csv' every ::1 using 5:4 with lines lw 2, '-' using 1:2 with points pt 7 ps 2\n"
-         << kSiteLongitudeDeg << ',' << kSiteLatitudeDeg
-         << "\ne\nset xlabel 'relative velocity, m/s'\nset ylabel 'altitude, km'\n"
-            "plot 'profile.csv' every ::1 using 3:($2/1000) with lines lw 2\nunset multiplot\n";
-  script.close();
+  });
+  example::write_checked(folder / "entry_targeting.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1400,600 font ',11'\nset output 'entry_targeting.png'\n"
+              "set datafile separator ','\nset grid\nset key off\n"
+              "set multiplot layout 1,2 title 'Entry targeted to (40 N, 70 W) by flight-path angle and heading'\n"
+              "set xlabel 'longitude, deg'\nset ylabel 'geocentric latitude, deg'\n"
+              "plot 'profile.csv' every ::1 using 5:4 with lines lw 2, '-' using 1:2 with points pt 7 ps 2\n"
+           << kSiteLongitudeDeg << ',' << kSiteLatitudeDeg
+           << "\ne\nset xlabel 'relative velocity, m/s'\nset ylabel 'altitude, km'\n"
+              "plot 'profile.csv' every ::1 using 3:($2/1000) with lines lw 2\nunset multiplot\n";
+  });
   return example::draw(folder, "entry_targeting.gp", "entry_targeting.png");
 }
 

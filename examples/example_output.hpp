@@ -1,12 +1,16 @@
 #pragma once
 // What the examples share: their command line (--json, --output-dir, --help and their own
-// options), the shortest round-trip decimal of a double for JSON, and drawing a gnuplot script
-// into a PNG inside the output folder.
+// options), the shortest round-trip decimal of a double for JSON, writing files that are checked
+// to have been written, and drawing a gnuplot script into a PNG inside the output folder.
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <post/io/json.hpp>
@@ -55,6 +59,27 @@ std::optional<int> parse(int argc, char** argv, const std::string& program, cons
 /// The shortest decimal that reads back as the same double (`null` when not finite).
 inline std::string shortest(double value) {
   return post::json_number(value);
+}
+
+/// Writes the file `path` with `write(stream)`; throws `std::runtime_error` naming the path and the
+/// system's reason when it cannot be opened or written.
+template <class Write>
+void write_checked(const std::filesystem::path& path, const Write& write) {
+  errno = 0;
+  std::ofstream file(path);
+  if (file) write(file);
+  if (file) file.close();
+  if (!file) {
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (errno ? std::strerror(errno) : "the stream failed") + " (give another --output-dir)");
+  }
+}
+
+/// `write_checked`, then reports the file: "wrote PATH" and `note`.
+template <class Write>
+void write_reported(const std::filesystem::path& path, const Write& write, const std::string& note = "") {
+  write_checked(path, write);
+  std::cout << "wrote " << path.string() << note << '\n';
 }
 
 /// Runs `gnuplot script` in `folder` (so that no path needs quoting for the shell) and reports

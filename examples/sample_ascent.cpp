@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -74,23 +73,21 @@ void print_json(const post::SimulationResult<>& result) {
 
 int write_outputs(const post::SimulationResult<>& result, const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
-  const auto csv_path = folder / "profile.csv";
-  std::ofstream csv(csv_path);
-  post::write_profile(csv, result,
-                      {.variables = {"time", "altitude", "inertial_speed", "relative_speed", "mach", "dynamic_pressure",
-                                     "throttle", "weight", "pitch", "angle_of_attack"}});
-  csv.close();
-  std::cout << "wrote " << csv_path.string() << '\n';
-  std::ofstream script(folder / "sample_ascent.gp");
-  script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'sample_ascent.png'\n"
-            "set datafile separator ','\nset grid\nset key off\nset xlabel 'time, s'\n"
-            "set multiplot layout 2,2 title 'POST sample ascent (Example 1 pitch rates)'\n"
-            "set ylabel 'altitude, ft'\nplot 'profile.csv' every ::1 using 1:2 with lines lw 2\n"
-            "set ylabel 'inertial velocity, ft/s'\nplot 'profile.csv' every ::1 using 1:3 with lines lw 2\n"
-            "set ylabel 'dynamic pressure, lb/ft^2'\nplot 'profile.csv' every ::1 using 1:6 with lines lw 2\n"
-            "set ylabel 'throttle'\nset yrange [0:1.05]\nplot 'profile.csv' every ::1 using 1:7 with steps lw 2\n"
-            "unset multiplot\n";
-  script.close();
+  example::write_reported(folder / "profile.csv", [&](std::ostream& csv) {
+    post::write_profile(csv, result,
+                        {.variables = {"time", "altitude", "inertial_speed", "relative_speed", "mach",
+                                       "dynamic_pressure", "throttle", "weight", "pitch", "angle_of_attack"}});
+  });
+  example::write_checked(folder / "sample_ascent.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1400,1000 font ',11'\nset output 'sample_ascent.png'\n"
+              "set datafile separator ','\nset grid\nset key off\nset xlabel 'time, s'\n"
+              "set multiplot layout 2,2 title 'POST sample ascent (Example 1 pitch rates)'\n"
+              "set ylabel 'altitude, ft'\nplot 'profile.csv' every ::1 using 1:2 with lines lw 2\n"
+              "set ylabel 'inertial velocity, ft/s'\nplot 'profile.csv' every ::1 using 1:3 with lines lw 2\n"
+              "set ylabel 'dynamic pressure, lb/ft^2'\nplot 'profile.csv' every ::1 using 1:6 with lines lw 2\n"
+              "set ylabel 'throttle'\nset yrange [0:1.05]\nplot 'profile.csv' every ::1 using 1:7 with steps lw 2\n"
+              "unset multiplot\n";
+  });
   return example::draw(folder, "sample_ascent.gp", "sample_ascent.png");
 }
 

@@ -6,7 +6,6 @@
 #include <post/optimize/search_json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -21,8 +20,7 @@ template <class Model>
 void write_search(const std::filesystem::path& folder, const post::SearchResult& result, const Model& model,
                   const std::string& objective_column, double objective_unit) {
   std::filesystem::create_directories(folder);
-  {
-    std::ofstream csv(folder / "iterations.csv");
+  write_reported(folder / "iterations.csv", [&](std::ostream& csv) {
     csv << "iteration,step," << objective_column << ",p2,ctha_deg,scaled_step,runs,cpu_s";
     for (std::size_t j = 0; j < model.control_count(); ++j)
       csv << ',' << model.control_name(j);
@@ -35,13 +33,10 @@ void write_search(const std::filesystem::path& folder, const post::SearchResult&
         csv << ',' << shortest(u);
       csv << '\n';
     }
-  }
-  std::cout << "wrote " << (folder / "iterations.csv").string() << '\n';
-  {
-    std::ofstream json(folder / "search.json");
-    post::write_json(json, result, model);
-  }
-  std::cout << "wrote " << (folder / "search.json").string() << " (the whole search, with its detailed trace)\n";
+  });
+  write_reported(
+      folder / "search.json", [&](std::ostream& json) { post::write_json(json, result, model); },
+      " (the whole search, with its detailed trace)");
 }
 
 }  // namespace example

@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -93,8 +92,7 @@ void print_run(const post::RunRecord& run) {
   }
 }
 
-void write_profile(const post::SimulationResult<>& flight, const std::filesystem::path& path) {
-  std::ofstream csv(path);
+void write_profile(const post::SimulationResult<>& flight, std::ostream& csv) {
   csv << "phase,time_s,altitude_ft,relative_speed_ft_s,mach,heat_rate_btu_ft2_s,heat_load_btu_ft2,sensed_accel_g,"
          "bank_deg,alpha_deg,latitude_deg,longitude_deg,downrange_nmi,crossrange_nmi\n";
   std::size_t phase = 0;
@@ -115,37 +113,38 @@ void write_profile(const post::SimulationResult<>& flight, const std::filesystem
 int write_outputs(const Simulator& flight, const std::vector<post::RunRecord>& runs,
                   const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
-  {
-    std::ofstream csv(folder / "runs.csv");
-    post::write_run_summary(csv, runs, {"time", "crossrange", "heat_load", "tps_mass"});
-  }
-  std::cout << "wrote " << (folder / "runs.csv").string() << " (SI units)\n";
+  example::write_reported(
+      folder / "runs.csv",
+      [&](std::ostream& csv) {
+        post::write_run_summary(csv, runs, {"time", "crossrange", "heat_load", "tps_mass"});
+      },
+      " (SI units)");
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const post::TrajectoryProblem<Simulator> problem(flight, runs[k].input.phases, runs[k].input.search,
                                                      runs[k].input.simulation_options);
     example::write_search(folder / ("run_" + std::to_string(k + 1) + "_" + runs[k].name), *runs[k].search, problem,
                           "objective", 1.0);
   }
-  write_profile(runs.back().trajectory, folder / "profile.csv");
-  std::cout << "wrote " << (folder / "profile.csv").string() << '\n';
-  std::ofstream script(folder / "ssto_entry.gp");
-  script << "set terminal pngcairo size 1500,900 font ',10'\nset output 'ssto_entry.png'\n"
-            "set datafile separator ','\nset grid\nset key off\n"
-            "set multiplot layout 2,3 title 'Example 2: SSTO entry, heat-rate then 1.4 g boundary, then the "
-            "departure (run 2)'\n"
-            "set xlabel 'relative speed, ft/s'\nset ylabel 'altitude, ft'\n"
-            "plot 'profile.csv' every ::1 using 4:3 with lines lw 2\n"
-            "set xlabel 'time, s'\nset ylabel 'heat rate, BTU/(ft^2 s)'\n"
-            "plot 'profile.csv' every ::1 using 2:6 with lines lw 2, 100 with lines dt 2\n"
-            "set ylabel 'sensed acceleration, g'\n"
-            "plot 'profile.csv' every ::1 using 2:8 with lines lw 2, 1.4 with lines dt 2\n"
-            "set ylabel 'bank angle, deg'\n"
-            "plot 'profile.csv' every ::1 using 2:9 with lines lw 2\n"
-            "set xlabel 'longitude, deg'\nset ylabel 'geocentric latitude, deg'\n"
-            "plot 'profile.csv' every ::1 using 12:11 with lines lw 2\n"
-            "set xlabel 'downrange, nmi'\nset ylabel 'crossrange, nmi'\n"
-            "plot 'profile.csv' every ::1 using 13:14 with lines lw 2\nunset multiplot\n";
-  script.close();
+  example::write_reported(folder / "profile.csv",
+                          [&](std::ostream& csv) { write_profile(runs.back().trajectory, csv); });
+  example::write_checked(folder / "ssto_entry.gp", [&](std::ostream& script) {
+    script << "set terminal pngcairo size 1500,900 font ',10'\nset output 'ssto_entry.png'\n"
+              "set datafile separator ','\nset grid\nset key off\n"
+              "set multiplot layout 2,3 title 'Example 2: SSTO entry, heat-rate then 1.4 g boundary, then the "
+              "departure (run 2)'\n"
+              "set xlabel 'relative speed, ft/s'\nset ylabel 'altitude, ft'\n"
+              "plot 'profile.csv' every ::1 using 4:3 with lines lw 2\n"
+              "set xlabel 'time, s'\nset ylabel 'heat rate, BTU/(ft^2 s)'\n"
+              "plot 'profile.csv' every ::1 using 2:6 with lines lw 2, 100 with lines dt 2\n"
+              "set ylabel 'sensed acceleration, g'\n"
+              "plot 'profile.csv' every ::1 using 2:8 with lines lw 2, 1.4 with lines dt 2\n"
+              "set ylabel 'bank angle, deg'\n"
+              "plot 'profile.csv' every ::1 using 2:9 with lines lw 2\n"
+              "set xlabel 'longitude, deg'\nset ylabel 'geocentric latitude, deg'\n"
+              "plot 'profile.csv' every ::1 using 12:11 with lines lw 2\n"
+              "set xlabel 'downrange, nmi'\nset ylabel 'crossrange, nmi'\n"
+              "plot 'profile.csv' every ::1 using 13:14 with lines lw 2\nunset multiplot\n";
+  });
   return example::draw(folder, "ssto_entry.gp", "ssto_entry.png");
 }
 
