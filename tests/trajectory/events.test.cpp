@@ -166,6 +166,13 @@ TEST_CASE("a rerun from a later phase replays the interrupts before it and equal
     REQUIRE(rerun.samples[i].state.mass == changed.samples[i].state.mass);
   }
   CHECK(names(rerun) == names(changed));
+  // A rerun whose earlier phases lost an interrupt the run applied is a clear error, not a read
+  // past the interrupts' end.
+  post::PhaseInput<> fewer = first;
+  fewer.interrupts.pop_back();
+  CHECK_THROWS_WITH_AS(sim.rerun_from(full, 2, {fewer, second, third}),
+                       doctest::Contains("applied interrupt 2 of phase first, which the phases given do not have"),
+                       post::InputError);
 }
 
 TEST_CASE("unusable interrupts are rejected with the phase and the interrupt named") {

@@ -10,12 +10,15 @@
 #include <utility>
 #include <vector>
 
+#include "post/core/error.hpp"
 #include "post/optimize/nonlinear_program.hpp"
 
 namespace post {
 
-/// \brief `function(u)` returns the `Evaluation` (objective and dependent variables); every
-/// perturbed run is a full evaluation.
+/// \brief `function(u)` returns the `Evaluation` (objective and dependent variables, one per
+/// constraint); every perturbed run is a full evaluation. The shapes are checked: at least one
+/// control, perturbations and scales (positive) for each, and as many dependent values as there
+/// are constraints, else `InputError`.
 template <class Function>
 class FunctionModel {
  public:
@@ -30,14 +33,22 @@ class FunctionModel {
         constraints_(std::move(constraints)),
         weight_(objective_weight),
         perturbations_(Eigen::VectorXd::Constant(initial_.size(), 1e-7)),
-        scales_(Eigen::VectorXd::Ones(initial_.size())) {}
+        scales_(Eigen::VectorXd::Ones(initial_.size())) {
+    if (initial_.size() == 0 || !initial_.allFinite()) {
+      throw InputError("the function model has " + std::to_string(initial_.size()) +
+                           " controls, or an initial value that is not finite",
+                       "give at least one control, with a finite initial value");
+    }
+    for (const ConstraintSpec& c : constraints_)
+      c.validate();
+  }
 
   FunctionModel& with_perturbations(Eigen::VectorXd perturbations) {
-    perturbations_ = std::move(perturbations);
+    perturbations_ = per_control(std::move(perturbations), "perturbations");
     return *this;
   }
   FunctionModel& with_scales(Eigen::VectorXd scales) {
-    scales_ = std::move(scales);
+    scales_ = per_control(std::move(scales), "scales");
     return *this;
   }
 
@@ -49,10 +60,30 @@ class FunctionModel {
   double objective_weight() const { return weight_; }
   const std::vector<ConstraintSpec>& constraints() const { return constraints_; }
 
-  Nominal evaluate(const Eigen::VectorXd& u) const { return {function_(u)}; }
-  Evaluation evaluate_perturbed(const Nominal&, const Eigen::VectorXd& u, std::size_t) const { return function_(u); }
+  Nominal evaluate(const Eigen::VectorXd& u) const { return {checked(u)}; }
+  Evaluation evaluate_perturbed(const Nominal&, const Eigen::VectorXd& u, std::size_t) const { return checked(u); }
 
  private:
+  Evaluation checked(const Eigen::VectorXd& u) const {
+    Evaluation e = function_(u);
+    if (e.dependent.size() != static_cast<Eigen::Index>(constraints_.size())) {
+      throw InputError("the function returned " + std::to_string(e.dependent.size()) + " dependent values for " +
+                           std::to_string(constraints_.size()) + " constraints",
+                       "return one dependent value per constraint, in the constraints' order");
+    }
+    return e;
+  }
+
+  Eigen::VectorXd per_control(Eigen::VectorXd values, const std::string& what) const {
+    if (values.size() != initial_.size() || !values.allFinite() || !(values.array() > 0.0).all()) {
+      throw InputError("the function model's " + what + " are " + std::to_string(values.size()) +
+                           " values, not a positive finite one for each of its " + std::to_string(initial_.size()) +
+                           " controls",
+                       "give one positive " + what.substr(0, what.size() - 1) + " per control");
+    }
+    return values;
+  }
+
   Function function_;
   Eigen::VectorXd initial_;
   std::vector<ConstraintSpec> constraints_;

@@ -159,6 +159,9 @@ class TrajectoryProblem {
     Result result;
   };
 
+  /// A problem refers to its simulator, which must outlive it: a temporary one does not compile.
+  TrajectoryProblem(Simulator&& simulator, std::vector<Phase> phases, SearchFormulation formulation,
+                    SimulationOptions options = {}) = delete;
   TrajectoryProblem(const Simulator& simulator, std::vector<Phase> phases, SearchFormulation formulation,
                     SimulationOptions options = {})
       : simulator_(simulator), phases_(std::move(phases)), formulation_(std::move(formulation)), options_(options) {

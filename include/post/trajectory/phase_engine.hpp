@@ -319,6 +319,13 @@ void PhaseEngine<D>::begin_phase(const std::vector<Phase>& phases, std::size_t k
 template <Dynamics D>
 void PhaseEngine<D>::begin_interrupt(const std::vector<Phase>& phases, std::size_t k, const EventSource& source,
                                      Run& run) const {
+  if (!(source.phase < phases.size() && *source.interrupt < phases[source.phase].interrupts.size())) {
+    throw InputError(
+        "the previous run applied interrupt " + std::to_string(*source.interrupt + 1) + " of phase " +
+            (source.phase < phases.size() ? phase_name(phases, source.phase) : std::to_string(source.phase + 1)) +
+            ", which the phases given do not have",
+        "restart a run only from a run of the same phases before the restart");
+  }
   const InterruptEvent<T, models>& event = phases[source.phase].interrupts[*source.interrupt];
   const auto is_source = [&](const ArmedEvent& a) { return a.phase == source.phase && a.index == *source.interrupt; };
   if (event.kind == EventKind::secondary) {
