@@ -297,7 +297,8 @@ TEST_CASE("the surface ends a run by default: a fall in a vacuum stops at impact
   // the default bound), after the free-fall time of the inverse-square field.
   auto earth = post::planets::spherical_earth();
   earth.rotation_rate = 0.0;
-  const double mu = earth.gravitational_parameter, r0 = earth.equatorial_radius + 1.0e4, r1 = earth.equatorial_radius - 1.0e-3;
+  const double mu = earth.gravitational_parameter, r0 = earth.equatorial_radius + 1.0e4,
+               r1 = earth.equatorial_radius - 1.0e-3;
   // Radial fall from rest at r0 (Kepler's degenerate ellipse): t = sqrt(r0^3 / 2 mu) (sqrt(x (1 - x)) + acos(sqrt(x))),
   // x = r1 / r0.
   const double x = r1 / r0;
@@ -337,7 +338,7 @@ TEST_CASE("bad input is refused with the phase, event and time") {
   CHECK_THROWS_WITH_AS(sim.run({no_stage}), doctest::Contains("gives no stage"), post::InputError);
   auto bad_step = burn("time", 1.0);
   bad_step.step = 0.0;
-  CHECK_THROWS_WITH_AS(sim.run({bad_step}), doctest::Contains("step is not positive"), post::InputError);
+  CHECK_THROWS_WITH_AS(sim.run({bad_step}), doctest::Contains("step of 0 s is not a finite step"), post::InputError);
   auto crowded = burn("time", 1.0);
   crowded.stage->engines.assign(16, post::RocketEngine<>{1.0e5, 300.0, 0.0});
   CHECK_THROWS_WITH_AS(sim.run({crowded}), doctest::Contains("at most 15 engines"), post::InputError);
@@ -349,11 +350,23 @@ TEST_CASE("bad input is refused with the phase, event and time") {
   CHECK_THROWS_WITH_AS(sim.run({circular}), doctest::Contains("depends on the attitude"), post::InputError);
   post::SimulationOptions endless;
   endless.max_time = INFINITY;
-  CHECK_THROWS_WITH_AS(sim.run({burn("time", 1.0)}, endless), doctest::Contains("options are not usable"),
+  CHECK_THROWS_WITH_AS(sim.run({burn("time", 1.0)}, endless), doctest::Contains("SimulationOptions::max_time is inf"),
                        post::InputError);
+  post::SimulationOptions sloppy;
+  sloppy.event_tolerance = 0.0;
+  CHECK_THROWS_WITH_AS(sim.run({burn("time", 1.0)}, sloppy), doctest::Contains("event_tolerance is 0"),
+                       post::InputError);
+  // Steps too short to fly a phase: refused, or stopped at the samples' bound with the step named,
+  // instead of filling the memory (a 1e-5 s step once stored 7.2 GB in 85 s).
   post::PhaseInput<> sliver{.name = "sliver", .step = 1e-300, .end = {"time_since_event", 1.0}};
-  CHECK_THROWS_WITH_AS(sim.run({burn("time", 100.0), sliver}), doctest::Contains("no longer advances"),
-                       post::DomainError);
+  CHECK_THROWS_WITH_AS(sim.run({burn("time", 10.0), sliver}), doctest::Contains("step of 1e-300 s is not a finite"),
+                       post::InputError);
+  post::SimulationOptions few_samples;
+  few_samples.max_samples = 1000;
+  post::PhaseInput<> fine = burn("time", 100.0);
+  fine.step = 1e-5;
+  CHECK_THROWS_WITH_AS(sim.run({fine}, few_samples),
+                       doctest::Contains("stored 1000 samples, one per step (the last of 1e-05 s)"), post::DomainError);
   auto nan_end = burn("time", NAN);
   CHECK_THROWS_WITH_AS(sim.run({nan_end}), doctest::Contains("not finite"), post::InputError);
   auto negative_propellant = burn("time", 1.0);

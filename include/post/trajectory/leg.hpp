@@ -159,6 +159,12 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
   if (first.which) end_sample = {leg.variables(leg.t + first.h, first.at), first.at};
   leg.t += first.which ? first.h : h;
   leg.x = first.which ? first.at : next;
+  if (leg.samples.size() >= leg.options.max_samples) {
+    std::ostringstream problem;
+    problem << "the run has stored " << leg.samples.size() << " samples, one per step (the last of " << h
+            << " s), reaching SimulationOptions::max_samples";
+    throw DomainError(problem.str(), "give the phase a longer step or a looser tolerance, or raise max_samples");
+  }
   leg.samples.push_back(std::move(end_sample));
   return first.which;
 }

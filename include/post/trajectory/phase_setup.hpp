@@ -25,6 +25,9 @@
 
 namespace post {
 
+/// The shortest fixed integration step a phase may give, s.
+inline constexpr double kShortestStep = 1e-6;
+
 /// \brief What the phase engine keeps in force besides the dynamics' data: the integrator and the
 /// fixed step.
 template <Scalar T, class Models>
@@ -240,7 +243,13 @@ void apply_phase_input(const PhaseInput<T, Models>& input, const EndCriterion<T>
   active.computes_load_rate = active.computes_load_rate || is_load_rate<T>(end.variable);
   detail::apply_vehicle(input, active, x, first, consumed);
   if (input.step) {
-    if (!(T(0) < *input.step)) throw InputError("the integration step is not positive", "give a step in s > 0");
+    // A step too short to fly any phase (a million steps a second) is a typing error, not a choice.
+    if (!(T(kShortestStep) <= *input.step && isfinite(*input.step))) {
+      std::ostringstream problem;
+      problem << "the integration step of " << *input.step << " s is not a finite step of at least " << kShortestStep
+              << " s";
+      throw InputError(problem.str(), "give a step in s, for RK4 typically 0.1 to 10 s");
+    }
     leg.step = *input.step;
   }
   if (input.max_acceleration) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <string>
+#include <sstream>
 
 #include "post/core/error.hpp"
 
@@ -22,18 +22,25 @@ struct SimulationOptions {
   double min_altitude = -1.0e-3;
   double max_altitude = std::numeric_limits<double>::infinity();
   std::size_t max_steps = 10'000'000;  ///< per phase; more is an error
+  /// The samples a run stores (one per step and two per event), a bound on its memory (a 3DOF
+  /// sample is 440 bytes: about 0.44 GB by default); more is an error that names the step.
+  std::size_t max_samples = 1'000'000;
 
-  /// \brief Throws `InputError` for a time limit or tolerance that is not positive and finite, or
-  /// unordered altitude bounds.
+  /// \brief Throws `InputError` naming the field and its value for a time limit or tolerance that
+  /// is not positive and finite, unordered altitude bounds, or a zero count.
   const SimulationOptions& validate() const {
-    if (!(max_time > 0.0 && std::isfinite(max_time) && event_tolerance > 0.0 && std::isfinite(event_tolerance) &&
-          min_altitude < max_altitude && max_steps > 0)) {
-      throw InputError("the simulation options are not usable (max_time " + std::to_string(max_time) +
-                           " s, event_tolerance " + std::to_string(event_tolerance) + ", altitude bounds [" +
-                           std::to_string(min_altitude) + ", " + std::to_string(max_altitude) + "] m)",
-                       "give a positive finite max_time and event_tolerance, min_altitude < max_altitude, "
-                       "and max_steps > 0");
-    }
+    const auto refuse = [](const char* field, auto value, const char* fix) {
+      std::ostringstream problem;
+      problem << "SimulationOptions::" << field << " is " << value;
+      throw InputError(problem.str(), fix);
+    };
+    if (!(max_time > 0.0 && std::isfinite(max_time))) refuse("max_time", max_time, "give a positive finite time in s");
+    if (!(event_tolerance > 0.0 && std::isfinite(event_tolerance)))
+      refuse("event_tolerance", event_tolerance, "give a positive finite tolerance, e.g. 1e-8");
+    if (!(min_altitude < max_altitude))
+      refuse("min_altitude", min_altitude, "give a lower altitude bound below max_altitude (m)");
+    if (max_steps == 0) refuse("max_steps", max_steps, "give a positive number of steps per phase");
+    if (max_samples == 0) refuse("max_samples", max_samples, "give a positive number of samples");
     return *this;
   }
 };
