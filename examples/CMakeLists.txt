@@ -62,6 +62,9 @@ if(POST_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:ascent_optimization>;--threads;${threads}"
         "-DEXPECT=--threads needs a positive whole number, not '${threads}'" -P ${expect_error})
   endforeach()
+  add_test(NAME example_atmosphere_profile_exponential_too_deep
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:atmosphere_profile>;--model;exponential;--json;-1e7"
+      "-DEXPECT=altitude -1e\\+07 m is outside the model's range" -P ${expect_error})
   foreach(example sample_ascent atmosphere_profile entry_targeting)
     add_test(NAME example_${example}_unwritable_folder
       COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${example}>;--output-dir;/proc"

@@ -4,6 +4,8 @@
 #include <post/optimize/function_model.hpp>
 #include <post/optimize/newton_raphson.hpp>
 
+#include <cmath>
+
 #include <doctest/doctest.h>
 
 namespace {
@@ -42,4 +44,15 @@ TEST_CASE("a function returning the wrong number of dependent values is an error
   // The right shape solves: u_1 + u_2 = 1 from (0, 0).
   const auto solved = post::newton_raphson(post::FunctionModel(sum(0), Vector::Zero(2), kOneConstraint));
   CHECK(solved.controls.sum() == doctest::Approx(1.0).epsilon(1e-9));
+}
+
+TEST_CASE("search options or an objective weight that would call any point converged are refused, by field") {
+  const post::FunctionModel model(sum(0), Vector::Zero(2), kOneConstraint);
+  post::SearchOptions loose;
+  loose.p2_tolerance = INFINITY;
+  CHECK_THROWS_WITH_AS(post::newton_raphson(model, loose), doctest::Contains("SearchOptions::p2_tolerance is inf"),
+                       post::InputError);
+  const post::FunctionModel weighted(sum(0), Vector::Zero(2), kOneConstraint, NAN);
+  CHECK_THROWS_WITH_AS(post::newton_raphson(weighted), doctest::Contains("the objective's weight is nan"),
+                       post::InputError);
 }

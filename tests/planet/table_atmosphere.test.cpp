@@ -78,3 +78,14 @@ TEST_CASE("bad atmosphere tables are rejected") {
   CHECK_THROWS_WITH_AS(table(2500.0), doctest::Contains("atmosphere 'mars_mcd'"), post::DomainError);
   CHECK_THROWS_AS(table(-1.0), post::DomainError);
 }
+
+TEST_CASE("the exponential atmosphere refuses depths where its pressure would overflow, instead of infinity") {
+  // rho_0 = 1.225 kg/m^3, H = 7200 m, T = 250 K: p = rho R T stays finite down to
+  // -H ln(DBL_MAX / (rho_0 R T)), about 5.03e6 m below the base, and 1e7 m below once gave infinity.
+  const post::ExponentialAtmosphere<double> air(1.225, 7200.0, 250.0);
+  const double bottom = air.altitude_range().bottom;
+  CHECK(bottom < -4.9e6);
+  CHECK(bottom > -5.1e6);
+  CHECK(std::isfinite(air(0.999 * bottom).pressure));
+  CHECK_THROWS_WITH_AS(air(-1.0e7), doctest::Contains("outside the model's range"), post::DomainError);
+}

@@ -356,6 +356,9 @@ TEST_CASE("bad input is refused with the phase, event and time") {
   sloppy.event_tolerance = 0.0;
   CHECK_THROWS_WITH_AS(sim.run({burn("time", 1.0)}, sloppy), doctest::Contains("event_tolerance is 0"),
                        post::InputError);
+  sloppy.event_tolerance = 1e5;  // once ended every phase at t = 0
+  CHECK_THROWS_WITH_AS(sim.run({burn("time", 100.0)}, sloppy), doctest::Contains("event_tolerance is 100000"),
+                       post::InputError);
   // Steps too short to fly a phase: refused, or stopped at the samples' bound with the step named,
   // instead of filling the memory (a 1e-5 s step once stored 7.2 GB in 85 s).
   post::PhaseInput<> sliver{.name = "sliver", .step = 1e-300, .end = {"time_since_event", 1.0}};
@@ -376,4 +379,13 @@ TEST_CASE("bad input is refused with the phase, event and time") {
   massless.stage->structure_mass = 0.0;
   massless.stage->propellant_mass = 0.0;
   CHECK_THROWS_WITH_AS(sim.run({massless}), doctest::Contains("structure mass is 0 kg"), post::InputError);
+  auto nan_pitch = burn("time", 1.0);
+  nan_pitch.pitch = post::SteeringPolynomial<>{0.0, {NAN, 0.0, 0.0}};
+  CHECK_THROWS_WITH_AS(sim.run({nan_pitch}), doctest::Contains("coefficient c1 is nan"), post::InputError);
+  auto infinite_target = burn("time", 1.0);
+  infinite_target.pitch = post::SteeringToEvent<>{INFINITY};
+  CHECK_THROWS_WITH_AS(sim.run({infinite_target}), doctest::Contains("target angle is inf"), post::InputError);
+  const post::PhaseInput<> again{.name = "burn", .end = {"time_since_event", 1.0}};
+  CHECK_THROWS_WITH_AS(sim.run({burn("time", 1.0), again}), doctest::Contains("phases 1 and 2 are both named 'burn'"),
+                       post::InputError);
 }

@@ -12,6 +12,7 @@
 #include <ctime>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,12 +43,22 @@ struct SearchOptions {
   /// in the order the search made them.
   bool trace = false;
 
+  /// \brief Throws `InputError` naming the field and its value for a tolerance or step that is not
+  /// positive and finite (an infinite P2 tolerance would call any point converged), or no threads.
   const SearchOptions& validate() const {
-    if (!(cost_tolerance > 0.0 && control_tolerance > 0.0 && p2_tolerance > 0.0 && max_step > 0.0 &&
-          first_optimization_step > 0.0)) {
-      throw InputError("the search tolerances and step sizes must be positive", "give positive SearchOptions");
+    const std::pair<const char*, double> positive[] = {{"cost_tolerance", cost_tolerance},
+                                                       {"control_tolerance", control_tolerance},
+                                                       {"p2_tolerance", p2_tolerance},
+                                                       {"max_step", max_step},
+                                                       {"first_optimization_step", first_optimization_step}};
+    for (const auto& [field, value] : positive) {
+      if (!(value > 0.0 && std::isfinite(value))) {
+        std::ostringstream problem;
+        problem << "SearchOptions::" << field << " is " << value;
+        throw InputError(problem.str(), "give a positive finite value");
+      }
     }
-    if (threads == 0) throw InputError("the search has zero threads", "give at least one thread");
+    if (threads == 0) throw InputError("SearchOptions::threads is 0", "give at least one thread");
     return *this;
   }
 };
@@ -164,6 +175,11 @@ class Search {
         policy_(policy),
         sign_(model.objective_weight()),
         pool_(options.threads) {
+    if (!std::isfinite(sign_)) {
+      std::ostringstream problem;
+      problem << "the objective's weight is " << sign_;
+      throw InputError(problem.str(), "give a finite weight (0 for targeting)");
+    }
     scale_ = model.scales();
     perturbation_ = model.perturbations();
     for (const ConstraintSpec& spec : model.constraints())

@@ -183,8 +183,9 @@ class TrajectoryProblem {
       readers_.push_back(reader(t.variable, t.at));
     }
     if (formulation_.objective) {
-      if (!(formulation_.objective->weight > 0.0)) {
-        throw InputError("the objective's weight is not positive", "give a weight > 0");
+      if (!(formulation_.objective->weight > 0.0 && std::isfinite(formulation_.objective->weight))) {
+        throw InputError("the objective's weight is " + std::to_string(formulation_.objective->weight),
+                         "give a finite weight > 0");
       }
       objective_reader_ = reader(formulation_.objective->variable, formulation_.objective->at);
     }

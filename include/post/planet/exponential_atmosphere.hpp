@@ -2,7 +2,9 @@
 /// \file
 /// \brief An isothermal exponential atmosphere, for tests and quick studies.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "post/core/error.hpp"
@@ -13,7 +15,9 @@
 namespace post {
 
 /// \brief `rho = rho_0 exp(-h / H_s)` at constant temperature, `p = rho T / K2` and
-/// `C_s = sqrt(K1 T)` (seed eq. 2). Defined at every altitude.
+/// `C_s = sqrt(K1 T)` (seed eq. 2). Defined at every altitude above the depth where the
+/// pressure would overflow a double (about 700 scale heights below the base); deeper is a
+/// `DomainError`, as for any model outside its range.
 template <Scalar T>
 class ExponentialAtmosphere {
  public:
@@ -33,6 +37,10 @@ class ExponentialAtmosphere {
               << temperature_ << " K are not all positive and finite";
       throw InputError(problem.str(), "give positive finite values", ErrorLocation::in_model("exponential atmosphere"));
     }
+    using std::log;
+    using std::max;
+    range_.bottom =
+        -scale_height_ * log(T(std::numeric_limits<double>::max()) / (rho0_ * max(T(1), temperature_ / gas_.k2())));
   }
 
   const AltitudeRange<T>& altitude_range() const { return range_; }

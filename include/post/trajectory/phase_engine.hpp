@@ -182,6 +182,7 @@ auto PhaseEngine<D>::first_phase(const Phase& input, State& x) const -> PhaseDat
 template <Dynamics D>
 auto PhaseEngine<D>::run(const std::vector<Phase>& phases, const SimulationOptions& options) const -> Result {
   if (phases.empty()) throw InputError("there are no phases to fly", "give at least one phase");
+  require_distinct_names(phases);
   options.validate();
   Result result;
   Run run;
@@ -193,6 +194,7 @@ template <Dynamics D>
 auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std::vector<Phase>& phases,
                                 const SimulationOptions& options) const -> Result {
   if (k == 0) return run(phases, options);
+  require_distinct_names(phases);
   options.validate();
   if (!(k < phases.size() && k < previous.phase_starts.size())) {
     throw InputError("cannot restart at phase " + std::to_string(k + 1) + ": the previous run has " +

@@ -316,6 +316,7 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
     channel.start_angle = carried[c];
     channel.zero = false;
     if (const auto* p = model_if<SteeringPolynomial<T>>(channel.law)) {
+      p->validate();
       channel.argument = steering_argument<T>(p->variable, "steering by");
       // c0 given, or chosen so that the angle is continuous across the event.
       channel.start_angle = *given[c] && p->c0 ? *p->c0 : carried[c] - p->angle(T(0), start.*channel.argument);
@@ -337,6 +338,7 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
         active.computes_load_rate = active.computes_load_rate || field == &FlightVariables<T>::sensed_acceleration_rate;
       channel.argument = channel.feedback[0];
     } else if (const auto* to_event = model_if<SteeringToEvent<T>>(channel.law)) {
+      to_event->validate();
       channel.argument = steering_argument<T>(end.variable, "a piecewise-linear steering law ending on");
       channel.start_argument = start.*channel.argument;
       if (end.value == channel.start_argument) {

@@ -4,8 +4,10 @@
 /// arguments of steering laws, and what a dynamics or model set cannot do.
 
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "post/core/error.hpp"
 #include "post/core/scalar.hpp"
@@ -88,6 +90,21 @@ void require_steering_supported(const PhaseInput<T, Models>& input, bool steers_
     throw InputError(
         "the phase turns guidance on (mode " + std::to_string(*input.guidance) + "), but the simulator has no guidance",
         "compose the simulator with one: simulator.with_guidance(your_guidance)");
+  }
+}
+
+/// \brief Throws `InputError` when two phases have the same name: targets, objectives and
+/// restarts find phases by name, and would take the first.
+template <Scalar T, class Models>
+void require_distinct_names(const std::vector<PhaseInput<T, Models>>& phases) {
+  for (std::size_t j = 1; j < phases.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      if (!phases[j].name.empty() && phases[i].name == phases[j].name) {
+        throw InputError("phases " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + " are both named '" +
+                             phases[j].name + "'",
+                         "give each phase its own name (targets and restarts find phases by name)");
+      }
+    }
   }
 }
 

@@ -14,7 +14,7 @@ namespace post {
 /// \brief Options of a run.
 struct SimulationOptions {
   double max_time = 1.0e5;          ///< s; reaching it before the last event is an error
-  double event_tolerance = 1.0e-8;  ///< |criterion - value| at an event, in the criterion's SI unit
+  double event_tolerance = 1.0e-8;  ///< |criterion - value| at an event, in the criterion's SI unit; at most 1
   /// Altitude bounds, m: reaching one ends the run there, located like an event, with the reason
   /// in `SimulationResult::termination`. The lower bound is the surface by default (impact), 1 mm
   /// below it so that a start on the surface is above it despite rounding; -infinity flies
@@ -35,8 +35,10 @@ struct SimulationOptions {
       throw InputError(problem.str(), fix);
     };
     if (!(max_time > 0.0 && std::isfinite(max_time))) refuse("max_time", max_time, "give a positive finite time in s");
-    if (!(event_tolerance > 0.0 && std::isfinite(event_tolerance)))
-      refuse("event_tolerance", event_tolerance, "give a positive finite tolerance, e.g. 1e-8");
+    // The tolerance is absolute, in the criterion's SI unit (s, m, kg, ...): above 1 an event
+    // would fire far from its value, a phase end at once.
+    if (!(event_tolerance > 0.0 && event_tolerance <= 1.0))
+      refuse("event_tolerance", event_tolerance, "give a tolerance in (0, 1] in the criteria's SI units, e.g. 1e-8");
     if (!(min_altitude < max_altitude))
       refuse("min_altitude", min_altitude, "give a lower altitude bound below max_altitude (m)");
     if (max_steps == 0) refuse("max_steps", max_steps, "give a positive number of steps per phase");

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <variant>
 
@@ -34,6 +36,20 @@ struct SteeringPolynomial {
   T angle(const T& constant, const T& y) const {
     return constant + y * (coefficients[0] + y * (coefficients[1] + y * coefficients[2]));
   }
+
+  /// \brief Throws `InputError` naming the coefficient that is not finite.
+  const SteeringPolynomial& validate() const {
+    using std::isfinite;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const T* c = i == 0 ? (c0 ? &*c0 : nullptr) : &coefficients[i - 1];
+      if (c && !isfinite(*c)) {
+        std::ostringstream problem;
+        problem << "the steering polynomial's coefficient c" << i << " is " << *c;
+        throw InputError(problem.str(), "give finite coefficients in rad per unit of " + variable + " to the power");
+      }
+    }
+    return *this;
+  }
 };
 
 /// \brief Table steering (seed eq. 21): `angle(y) = theta_m T[f(y)]`, a 1-D table of the angle
@@ -51,6 +67,17 @@ struct SteeringTable {
 template <Scalar T>
 struct SteeringToEvent {
   T target{};
+
+  /// \brief Throws `InputError` when the target angle is not finite.
+  const SteeringToEvent& validate() const {
+    using std::isfinite;
+    if (!isfinite(target)) {
+      std::ostringstream problem;
+      problem << "the piecewise-linear steering's target angle is " << target;
+      throw InputError(problem.str(), "give a finite target angle in rad");
+    }
+    return *this;
+  }
 };
 
 /// \brief Linear feedback steering (seed eq. 23):
