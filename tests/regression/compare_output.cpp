@@ -3,9 +3,9 @@
 // agree to 1e-12 relative (|a - b| <= 1e-12 |b|). Exits 0 when they agree, 1 naming the first
 // difference, 2 when the command cannot run. The regression checks of tests/CMakeLists.txt.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>

@@ -451,6 +451,7 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     const LegEnd event =
         visit_model([&](const auto& integrator) { return fly_leg(leg, integrator, run.leg.step); }, run.leg.integrator);
     if (event == 0) return std::nullopt;
+    // (Tested before the depletion: without a burn, `depletion` is the lower bound's index.)
     if (event >= bounds) return event == bounds ? options.min_altitude : options.max_altitude;
     if (event == depletion) {
       Sample before = result.samples.back();

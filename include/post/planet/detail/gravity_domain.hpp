@@ -17,8 +17,12 @@ template <Scalar T>
                                                                     std::string_view model) {
   using std::sqrt;
   std::ostringstream problem;
-  problem << "gravity evaluated at |r| = " << sqrt(r2) << " m, where the model is not defined (|r| must be finite and "
-          << (r2_min > T(0) ? "above " : "away from the centre, ") << sqrt(r2_min) << " m)";
+  problem << "gravity evaluated at |r| = " << sqrt(r2) << " m, where the model is not defined (|r| must be finite and ";
+  if (r2_min > T(0)) {
+    problem << "above " << sqrt(r2_min) << " m)";
+  } else {
+    problem << "away from the centre)";
+  }
   throw DomainError(problem.str(),
                     "check the state: a trajectory below the surface has impacted (SimulationOptions::min_altitude "
                     "stops it there by default)",
