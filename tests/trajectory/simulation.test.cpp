@@ -316,9 +316,53 @@ TEST_CASE("a start below the surface or beyond the planet's centre is refused") 
                        doctest::Contains("starts at an altitude of -100 m, outside the bounds"), post::InputError);
   CHECK_THROWS_WITH_AS(simulator(free_space(), -1.3e7), doctest::Contains("deeper than the planet's centre"),
                        post::InputError);
+  const auto site = [](double latitude, double speed) {
+    return post::LaunchSite<>{.geocentric_latitude = latitude, .altitude = 1.0, .relative_speed = speed};
+  };
+  using Sim = post::Simulator<post::NoAtmosphere<>>;
+  CHECK_THROWS_WITH_AS(Sim(free_space(), post::NoAtmosphere<>(), site(2.0, 0.0)),
+                       doctest::Contains("LaunchSite::geocentric_latitude is 2"), post::InputError);
+  CHECK_THROWS_WITH_AS(Sim(free_space(), post::NoAtmosphere<>(), site(0.0, -5.0)),
+                       doctest::Contains("LaunchSite::relative_speed is -5"), post::InputError);
+  CHECK_THROWS_WITH_AS(Sim(free_space(), post::NoAtmosphere<>(), site(0.0, NAN)),
+                       doctest::Contains("LaunchSite::relative_speed is nan"), post::InputError);
   post::SimulationOptions underground;
   underground.min_altitude = -1.0e3;
   CHECK(simulator(free_space(), -100.0).run({phase}, underground).termination.empty());
+}
+
+TEST_CASE("a sample interval bounds the record of many short steps without changing the flight") {
+  const auto sim = simulator();
+  post::PhaseInput<> fine = burn("time", 10.0);
+  fine.step = 1.0e-3;
+  const post::PhaseInput<> coast{.name = "coast", .step = 1.0e-3, .end = {"time_since_event", 5.0}};
+  post::SimulationOptions every_second;
+  every_second.sample_interval = 1.0;
+  const auto all = sim.run({fine, coast});
+  const auto thinned = sim.run({fine, coast}, every_second);
+  CHECK(all.samples.size() == 15'001);
+  // The start, one a second in each phase, the phase's end: 1 + 10 + 5 (the ends fall on whole seconds).
+  CHECK(thinned.samples.size() == 16);
+  // Each a sample of the full record, at most a second and a step after the one before (shorter
+  // before an event).
+  std::size_t j = 0;
+  for (std::size_t k = 1; k < thinned.samples.size(); ++k) {
+    const double t = thinned.samples[k].variables.time;
+    CHECK(t - thinned.samples[k - 1].variables.time <= 1.0 + 1.0e-3 + 1e-9);
+    while (j < all.samples.size() && all.samples[j].variables.time < t)
+      ++j;
+    REQUIRE(j < all.samples.size());
+    CHECK(all.samples[j].state.position == thinned.samples[k].state.position);
+  }
+  // Storing fewer samples changes nothing flown: the same steps, the same events, the same end.
+  CHECK(thinned.final.state.position == all.final.state.position);
+  CHECK(thinned.final.state.velocity == all.final.state.velocity);
+  REQUIRE(thinned.events.size() == all.events.size());
+  CHECK(thinned.events[0].after.variables.time == all.events[0].after.variables.time);
+  post::SimulationOptions backwards;
+  backwards.sample_interval = -1.0;
+  CHECK_THROWS_WITH_AS(sim.run({fine}, backwards), doctest::Contains("SimulationOptions::sample_interval is -1"),
+                       post::InputError);
 }
 
 TEST_CASE("bad input is refused with the phase, event and time") {
@@ -334,6 +378,15 @@ TEST_CASE("bad input is refused with the phase, event and time") {
                        post::DomainError);
   CHECK_THROWS_WITH_AS(sim.run({never}, short_run), doctest::Contains("event inertial_speed = 1e+07"),
                        post::DomainError);
+  // An adaptive integrator's steps end on the time limit: there it is the limit that is named
+  // (once "the step became too small for the time to advance").
+  for (const post::PhaseIntegrator& adaptive :
+       {post::PhaseIntegrator(post::AdaptiveIntegration<post::DormandPrince54>{}),
+        post::PhaseIntegrator(post::AdamsIntegration{})}) {
+    never.integrator = adaptive;
+    CHECK_THROWS_WITH_AS(sim.run({never}, short_run), doctest::Contains("did not occur within t = 50 s"),
+                         post::DomainError);
+  }
   const post::PhaseInput<> no_stage{.name = "1", .end = {"time", 1.0}};
   CHECK_THROWS_WITH_AS(sim.run({no_stage}), doctest::Contains("gives no stage"), post::InputError);
   auto bad_step = burn("time", 1.0);

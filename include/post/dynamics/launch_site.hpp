@@ -3,6 +3,8 @@
 /// \brief Where a run starts.
 
 #include <cmath>
+#include <sstream>
+#include <utility>
 
 #include "post/core/error.hpp"
 #include "post/core/scalar.hpp"
@@ -23,21 +25,29 @@ struct LaunchSite {
   T relative_flight_path_angle{};
   T relative_heading{};  ///< rad, clockwise from north, of the relative velocity's horizontal part
 
-  /// \brief Throws `InputError` for a value that is not finite, a latitude beyond the poles or a
-  /// negative speed.
+  /// \brief Throws `InputError` naming the field and its value for a value that is not finite,
+  /// a latitude beyond the poles or a negative speed.
   const LaunchSite& validate() const {
     using std::abs;
     using std::isfinite;
-    for (const T* v : {&geocentric_latitude, &longitude, &altitude, &azimuth, &relative_speed,
-                       &relative_flight_path_angle, &relative_heading}) {
-      if (!isfinite(*v)) {
-        throw InputError("the launch site has a value that is not finite", "give finite angles (rad), m and m/s");
-      }
+    const auto refuse = [](const char* field, const T& value, const char* fix) {
+      std::ostringstream problem;
+      problem << "LaunchSite::" << field << " is " << value;
+      throw InputError(problem.str(), fix);
+    };
+    const std::pair<const char*, const T*> fields[] = {{"geocentric_latitude", &geocentric_latitude},
+                                                       {"longitude", &longitude},
+                                                       {"altitude", &altitude},
+                                                       {"azimuth", &azimuth},
+                                                       {"relative_speed", &relative_speed},
+                                                       {"relative_flight_path_angle", &relative_flight_path_angle},
+                                                       {"relative_heading", &relative_heading}};
+    for (const auto& [field, value] : fields) {
+      if (!isfinite(*value)) refuse(field, *value, "give a finite value (angles in rad, altitude in m, speed in m/s)");
     }
-    if (!(abs(geocentric_latitude) <= T(1.5707963267948966)) || !(relative_speed >= T(0))) {
-      throw InputError("the launch site's latitude is beyond a pole or its relative speed is negative",
-                       "give a latitude within [-pi/2, pi/2] rad and a speed >= 0");
-    }
+    if (!(abs(geocentric_latitude) <= T(1.5707963267948966)))
+      refuse("geocentric_latitude", geocentric_latitude, "give a latitude within [-pi/2, pi/2] rad");
+    if (!(relative_speed >= T(0))) refuse("relative_speed", relative_speed, "give a speed >= 0 m/s");
     return *this;
   }
 };

@@ -3,7 +3,7 @@
 /// \brief A leg: the integration between two events, for any dynamics. It watches criteria
 /// (dictionary fields and their target values), lands steps on criteria in time, locates the
 /// earliest crossing in a step by the secant time-to-go iteration (seed eq. 30), records a sample
-/// after every step, and stops at the first event.
+/// after every step (or every `sample_interval`) and at the first event, and stops there.
 /// The integrators' loops (leg_integrators.hpp) are written over this.
 
 #include <cmath>
@@ -73,10 +73,11 @@ using LegEnd = std::size_t;
 
 namespace detail {
 
-/// Counts a step of `leg`, and throws `DomainError` past the time or step limit.
+/// Counts a step of `leg`, and throws `DomainError` at the time limit (a step from it would
+/// pass it; the adaptive steps end on it) or past the step limit.
 template <class Leg>
 void count_step(const Leg& leg) {
-  if (!(to_double(leg.t) <= leg.options.max_time) || ++leg.steps > leg.options.max_steps) {
+  if (!(to_double(leg.t) < leg.options.max_time) || ++leg.steps > leg.options.max_steps) {
     const auto& end = leg.criteria.front();
     std::ostringstream problem;
     problem << "the event " << flight_variable_name(end.field) << " = " << end.target
@@ -159,11 +160,16 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
   if (first.which) end_sample = {leg.variables(leg.t + first.h, first.at), first.at};
   leg.t += first.which ? first.h : h;
   leg.x = first.which ? first.at : next;
+  const double interval = leg.options.sample_interval;
+  if (!first.which && interval > 0.0 && to_double(leg.t - leg.samples.back().variables.time) < interval)
+    return std::nullopt;
   if (leg.samples.size() >= leg.options.max_samples) {
     std::ostringstream problem;
     problem << "the run has stored " << leg.samples.size() << " samples, one per step (the last of " << h
-            << " s), reaching SimulationOptions::max_samples";
-    throw DomainError(problem.str(), "give the phase a longer step or a looser tolerance, or raise max_samples");
+            << " s) or per sample_interval, reaching SimulationOptions::max_samples";
+    throw DomainError(problem.str(),
+                      "give the phase a longer step or a looser tolerance, set SimulationOptions::sample_interval, or "
+                      "raise max_samples");
   }
   leg.samples.push_back(std::move(end_sample));
   return first.which;

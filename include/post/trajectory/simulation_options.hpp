@@ -22,12 +22,18 @@ struct SimulationOptions {
   double min_altitude = -1.0e-3;
   double max_altitude = std::numeric_limits<double>::infinity();
   std::size_t max_steps = 10'000'000;  ///< per phase; more is an error
-  /// The samples a run stores (one per step and two per event), a bound on its memory (a 3DOF
-  /// sample is 440 bytes: about 0.44 GB by default); more is an error that names the step.
+  /// The samples a run stores (one per step, or per `sample_interval`, and two per event), a
+  /// bound on its memory (a 3DOF sample is 440 bytes: about 0.44 GB by default); more is an error
+  /// that names the step.
   std::size_t max_samples = 1'000'000;
+  /// s: 0 stores a sample after every step; a positive interval stores a step's sample only when
+  /// it is at least this long after the last one stored (the samples at events, a phase's end
+  /// among them, are always stored), so a run of many short steps keeps a bounded record.
+  double sample_interval = 0.0;
 
   /// \brief Throws `InputError` naming the field and its value for a time limit or tolerance that
-  /// is not positive and finite, unordered altitude bounds, or a zero count.
+  /// is not positive and finite, unordered altitude bounds, a zero count, or a sample interval
+  /// that is negative or not finite.
   const SimulationOptions& validate() const {
     const auto refuse = [](const char* field, auto value, const char* fix) {
       std::ostringstream problem;
@@ -43,6 +49,8 @@ struct SimulationOptions {
       refuse("min_altitude", min_altitude, "give a lower altitude bound below max_altitude (m)");
     if (max_steps == 0) refuse("max_steps", max_steps, "give a positive number of steps per phase");
     if (max_samples == 0) refuse("max_samples", max_samples, "give a positive number of samples");
+    if (!(sample_interval >= 0.0 && std::isfinite(sample_interval)))
+      refuse("sample_interval", sample_interval, "give 0 (a sample per step) or a positive finite interval in s");
     return *this;
   }
 };

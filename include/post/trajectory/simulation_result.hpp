@@ -41,7 +41,8 @@ struct EventRecord {
   TrajectorySample<T, State> after;
 };
 
-/// \brief What a run produced: a sample after every step, both sides of every event in the order
+/// \brief What a run produced: a sample after every step (or per
+/// `SimulationOptions::sample_interval`), both sides of every event in the order
 /// they occurred, and the state at the start of every phase (to restart from it).
 template <Scalar T, class State>
 struct SimulationResult {
