@@ -22,6 +22,10 @@ else()
   target_compile_definitions(optimizer_ratios PRIVATE POST_HAVE_NLOPT=0)
 endif()
 
+# The memory of long and many runs, and Example 1 repeated in one process.
+add_executable(long_runs long_runs.cpp)
+target_link_libraries(long_runs PRIVATE post_example_parts post_project_options)
+
 if(benchmark_FOUND)
   add_executable(planet_costs planet_costs.cpp)
   target_link_libraries(planet_costs PRIVATE post::post post_project_options benchmark::benchmark)
@@ -37,8 +41,9 @@ if(POST_BUILD_TESTS)
   add_test(NAME benchmark_integrators_quick COMMAND integrators --quick --output-dir
                                                     ${CMAKE_CURRENT_BINARY_DIR}/integrators_output)
   add_test(NAME benchmark_optimizer_ratios_quick COMMAND optimizer_ratios --quick)
+  add_test(NAME benchmark_long_runs_quick COMMAND long_runs --quick)
   set_tests_properties(benchmark_planet_ratios_quick benchmark_simulator_ratios_quick benchmark_integrators_quick
-                       benchmark_optimizer_ratios_quick PROPERTIES FAIL_REGULAR_EXPRESSION "COUNT [^\n]* status=FAIL")
+                       benchmark_optimizer_ratios_quick benchmark_long_runs_quick PROPERTIES FAIL_REGULAR_EXPRESSION "COUNT [^\n]* status=FAIL")
 endif()
 
 # The integrator work-precision suite; CVODE (Debian libsundials-dev) is a peer when found.

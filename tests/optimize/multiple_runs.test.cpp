@@ -135,3 +135,40 @@ TEST_CASE("a run's change may read the runs before: the TPS one run sizes is flo
   CHECK(runs[1].trajectory.phase_starts[0].state.mass == 90000.0 + tps);
   CHECK(runs[1].trajectory.final.variables.time != runs[0].trajectory.final.variables.time);
 }
+
+TEST_CASE("a study listed at run time flies the same runs; a summary record keeps what the table needs") {
+  const auto flight = simulator();
+  post::RunInput base{.phases = phases()};
+  // A sweep of the entry mass: each run 100 kg heavier than the one before.
+  const auto heavier = [](post::RunInput& in) { in.phases[0].stage->structure_mass += 100.0; };
+  std::vector<post::Run<decltype(heavier)>> sweep;
+  for (int k = 0; k < 3; ++k)
+    sweep.push_back({"+" + std::to_string(100 * (k + 1)) + " kg", heavier});
+  const auto whole = post::multiple_runs(flight, base, kNewton, sweep);
+  const auto brief = post::multiple_runs(flight, base, kNewton, sweep, post::RunRecording::summary);
+  const auto listed = post::multiple_runs(flight, base, kNewton, sweep[0], sweep[1], sweep[2]);
+  REQUIRE(whole.size() == 3);
+  REQUIRE(brief.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(whole[k].name == listed[k].name);
+    CHECK(whole[k].trajectory.final.state.position.components() ==
+          listed[k].trajectory.final.state.position.components());
+    CHECK(brief[k].trajectory.final.state.position.components() ==
+          whole[k].trajectory.final.state.position.components());
+    CHECK(brief[k].trajectory.events.size() == whole[k].trajectory.events.size());
+    CHECK(brief[k].trajectory.samples.empty());
+    CHECK(brief[k].input.phases.empty());
+    CHECK(whole[k].input.phases[0].stage->structure_mass == 90000.0 + 100.0 * static_cast<double>(k + 1));
+  }
+  // The third run is the single run of its input.
+  auto third = phases();
+  third[0].stage->structure_mass += 300.0;
+  CHECK(whole[2].trajectory.final.state.position.components() == flight.run(third).final.state.position.components());
+  // A summarized trajectory cannot seed a restart: refused, not read out of bounds.
+  auto two_phases = third;
+  two_phases.push_back({.name = "lower", .end = {"altitude", 25000.0}});
+  auto restartable = flight.run(two_phases);
+  restartable.samples = {};
+  CHECK_THROWS_WITH_AS(flight.rerun_from(restartable, 1, two_phases), doctest::Contains("samples were dropped"),
+                       post::InputError);
+}

@@ -52,6 +52,14 @@ struct Run {
 template <class Change>
 Run(std::string, Change, RunStart = RunStart::input) -> Run<Change>;
 
+/// \brief What each run's record keeps.
+enum class RunRecording {
+  everything,  ///< the run's input and its whole trajectory
+  /// Of the input its search formulation only (no phases), of the trajectory all but the samples
+  /// (the events, the phase starts and the final sample): a long study's memory stays small.
+  summary,
+};
+
 /// \brief What a run did: its input, the search's result (none when it had no controls) and
 /// the trajectory flown at its final controls.
 struct RunRecord {
@@ -81,6 +89,45 @@ RunInput continued(const Simulator& simulator, const RunRecord& previous, RunInp
   return next;
 }
 
+/// Applies `run`'s change to `input` (as the runs before left it), flies or searches it, and
+/// appends its record.
+template <class Simulator, class Solve, class Change>
+void one_run(const Simulator& simulator, RunInput& input, const Solve& solve, const Run<Change>& run,
+             std::vector<RunRecord>& records, RunRecording recording = RunRecording::everything) {
+  try {
+    if constexpr (requires { run.change(input, records); }) {
+      run.change(input, std::as_const(records));
+    } else {
+      run.change(input);
+    }
+    RunInput start = run.start == RunStart::previous_result && !records.empty()
+                         ? continued(simulator, records.back(), input)
+                         : input;
+    RunRecord record{run.name, start, std::nullopt, {}};
+    if (start.search.controls.empty()) {
+      record.trajectory = simulator.run(start.phases, start.simulation_options);
+    } else {
+      const TrajectoryProblem<Simulator> problem(simulator, start.phases, start.search, start.simulation_options);
+      record.search = solve(problem, start.search_options);
+      record.trajectory = problem.evaluate(record.search->controls).result;
+    }
+    if (run.start == RunStart::previous_result) input = std::move(start);
+    if (recording == RunRecording::summary) {
+      // Moved from empty vectors, which free the memory (assigning `{}` would keep it).
+      record.input.phases = decltype(record.input.phases)();
+      record.trajectory.samples = decltype(record.trajectory.samples)();
+      record.trajectory.events.shrink_to_fit();
+      record.trajectory.phase_starts.shrink_to_fit();
+    }
+    records.push_back(std::move(record));
+  } catch (Error& error) {
+    ErrorLocation where;
+    where.model = "run " + run.name;
+    error.locate(where);
+    throw;
+  }
+}
+
 }  // namespace detail
 
 /// \brief Runs `base` with the first run's change, then each later run's change on the input as
@@ -94,35 +141,23 @@ template <class Simulator, class Solve, class... Changes>
 std::vector<RunRecord> multiple_runs(const Simulator& simulator, RunInput base, const Solve& solve,
                                      const Run<Changes>&... runs) {
   std::vector<RunRecord> records;
-  RunInput input = std::move(base);
-  const auto one = [&](const auto& run) {
-    try {
-      if constexpr (requires { run.change(input, records); }) {
-        run.change(input, std::as_const(records));
-      } else {
-        run.change(input);
-      }
-      RunInput start = run.start == RunStart::previous_result && !records.empty()
-                           ? detail::continued(simulator, records.back(), input)
-                           : input;
-      RunRecord record{run.name, start, std::nullopt, {}};
-      if (start.search.controls.empty()) {
-        record.trajectory = simulator.run(start.phases, start.simulation_options);
-      } else {
-        const TrajectoryProblem<Simulator> problem(simulator, start.phases, start.search, start.simulation_options);
-        record.search = solve(problem, start.search_options);
-        record.trajectory = problem.evaluate(record.search->controls).result;
-      }
-      if (run.start == RunStart::previous_result) input = std::move(start);
-      records.push_back(std::move(record));
-    } catch (Error& error) {
-      ErrorLocation where;
-      where.model = "run " + run.name;
-      error.locate(where);
-      throw;
-    }
-  };
-  (one(runs), ...);
+  records.reserve(sizeof...(runs));
+  (detail::one_run(simulator, base, solve, runs, records), ...);
+  return records;
+}
+
+/// \brief The same for runs listed at run time (a sweep, a study of thousands), all with changes
+/// of one type. A study's memory is the sum of its records': with `RunRecording::everything` each
+/// keeps its input and its whole trajectory (tens of kB for the sample ascent), with `summary`
+/// what a table across the runs needs; a run's change then sees the earlier records summarized.
+template <class Simulator, class Solve, class Change>
+std::vector<RunRecord> multiple_runs(const Simulator& simulator, RunInput base, const Solve& solve,
+                                     const std::vector<Run<Change>>& runs,
+                                     RunRecording recording = RunRecording::everything) {
+  std::vector<RunRecord> records;
+  records.reserve(runs.size());
+  for (const Run<Change>& run : runs)
+    detail::one_run(simulator, base, solve, run, records, recording);
   return records;
 }
 

@@ -202,6 +202,10 @@ auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std
                          std::to_string(phases.size()) + " phases",
                      "restart at a phase that both runs reach");
   }
+  if (!(previous.phase_sample[k] <= previous.samples.size())) {
+    throw InputError("cannot restart at phase " + std::to_string(k + 1) + ": the previous run's samples were dropped",
+                     "restart from a run recorded whole (RunRecording::everything)");
+  }
   const auto first = [](const auto& items, std::size_t n) {
     return std::decay_t<decltype(items)>(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n));
   };
