@@ -17,6 +17,11 @@ foreach(source IN LISTS post_test_sources)
   add_test(NAME ${stem} COMMAND test_${stem})
 endforeach()
 
+# The randomized bad-input suite runs 2000 cases, 400 under the sanitizers (50 times slower there).
+if(POST_SANITIZE)
+  set_tests_properties(trajectory_random_inputs PROPERTIES ENVIRONMENT POST_RANDOM_CASES=400)
+endif()
+
 # Every public header compiles on its own.
 file(GLOB_RECURSE post_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/post/*.hpp)
 set(header_check_sources)

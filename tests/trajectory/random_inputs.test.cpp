@@ -5,7 +5,7 @@
 // a vacuum over a point mass an energy change bounded by the work thrust can do) or throws
 // post::Error with a fix. Anything else (another exception, a crash, a sanitizer report: CI runs
 // this under AddressSanitizer and UBSan) fails. Case k draws from its own generator, so a failing
-// case replays alone: POST_RANDOM_CASE=k.
+// case replays alone: POST_RANDOM_CASE=k (POST_RANDOM_CASES=n runs the first n).
 
 #include <post/planet/presets.hpp>
 #include <post/trajectory.hpp>
@@ -31,7 +31,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kG0 = 9.80665;
 
 /// The draws of one case, each written to `log` (shown when the case fails).
 class Draw {
@@ -44,7 +43,7 @@ class Draw {
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
   std::size_t below(std::size_t n) { return static_cast<std::size_t>(uniform(0.0, static_cast<double>(n))); }
 
-  /// A value in [lo, hi], or with probability `p_bad` one of `bad`, logged as `name`.
+  /// A value in [lo, hi), or with probability `p_bad` one of `bad`, logged as `name`.
   double value(const char* name, double lo, double hi, std::initializer_list<double> bad, double p_bad = 0.015) {
     const double v = bad.size() > 0 && chance(p_bad) ? *(bad.begin() + below(bad.size())) : uniform(lo, hi);
     log << name << '=' << v << ' ';
@@ -295,8 +294,10 @@ void fly(Draw& d, bool in_air, double mu, Tally& tally) {
 
 TEST_CASE("random inputs: a run returns a physical trajectory or throws post::Error with a fix") {
   constexpr std::uint64_t kSeed = 20261217;
-  constexpr std::size_t kCases = 2000;
-  std::size_t first = 0, last = kCases;
+  // 2000 cases, or POST_RANDOM_CASES (the sanitizer build runs fewer: it is 50 times slower).
+  const char* cases = std::getenv("POST_RANDOM_CASES");
+  const std::size_t count = cases ? std::strtoull(cases, nullptr, 10) : 2000;
+  std::size_t first = 0, last = count;
   if (const char* one = std::getenv("POST_RANDOM_CASE")) {
     first = std::strtoull(one, nullptr, 10);
     last = first + 1;
@@ -321,9 +322,9 @@ TEST_CASE("random inputs: a run returns a physical trajectory or throws post::Er
       "random inputs: %zu cases (seed %llu): %zu flown and checked, %zu stopped at an altitude bound, %zu "
       "refused with post::Error\n",
       last - first, static_cast<unsigned long long>(kSeed), tally.flown, tally.stopped, tally.refused);
-  if (last - first == kCases) {
+  if (last - first >= 100) {
     // Both kinds of case are drawn often enough for the invariant to be tested on each.
-    CHECK(tally.flown + tally.stopped >= kCases / 5);
-    CHECK(tally.refused >= kCases / 5);
+    CHECK(tally.flown + tally.stopped >= (last - first) / 5);
+    CHECK(tally.refused >= (last - first) / 5);
   }
 }
