@@ -14,7 +14,7 @@ endif()
 
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
-    ssto_entry)
+    ssto_entry orbital_elements)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
@@ -31,6 +31,14 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_atmosphere_profile_files
     COMMAND atmosphere_profile --output-dir ${CMAKE_CURRENT_BINARY_DIR}/atmosphere_profile_output)
   set_tests_properties(example_atmosphere_profile_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*patrick1963.csv")
+  # Vallado's example 2-5 (Fundamentals of Astrodynamics and Applications): e = 0.83285, i = 87.87 deg.
+  add_test(NAME example_orbital_elements_json
+    COMMAND orbital_elements 6524.834 6862.875 6448.296 4.901327 5.533756 -1.976341 --json)
+  set_tests_properties(example_orbital_elements_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"kind\": \"ellipse\", \"a_km\": 3612[67]\\.[0-9]+, \"e\": 0\\.83285[0-9]*, \"i_deg\": 87\\.8[67]")
+  add_test(NAME example_orbital_elements_files COMMAND orbital_elements 7000 0 0 0 7.5 1 --output-dir
+                                                       ${CMAKE_CURRENT_BINARY_DIR}/orbital_elements_output)
+  set_tests_properties(example_orbital_elements_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*orbit.csv")
   add_test(NAME example_sample_ascent_json COMMAND sample_ascent --json)
   set_tests_properties(example_sample_ascent_json PROPERTIES PASS_REGULAR_EXPRESSION "\"burnout\": {\"time_s\"")
   add_test(NAME example_ascent_optimization_json COMMAND ascent_optimization --json)
@@ -65,6 +73,12 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_atmosphere_profile_exponential_too_deep
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:atmosphere_profile>;--model;exponential;--json;-1e7"
       "-DEXPECT=altitude -1e\\+07 m is outside the model's range" -P ${expect_error})
+  add_test(NAME example_orbital_elements_rectilinear
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:orbital_elements>;7000;0;0;3;0;0;--json"
+      "-DEXPECT=the orbit is rectilinear" -P ${expect_error})
+  add_test(NAME example_orbital_elements_five_numbers
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:orbital_elements>;7000;0;0;3;0"
+      "-DEXPECT=six numbers, not 5" -P ${expect_error})
   foreach(example sample_ascent atmosphere_profile entry_targeting)
     add_test(NAME example_${example}_unwritable_folder
       COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${example}>;--output-dir;/proc"

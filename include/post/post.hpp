@@ -3,6 +3,7 @@
 /// \brief The whole of post.
 
 #include "post/core.hpp"
+#include "post/orbit.hpp"
 #include "post/planet.hpp"
 #include "post/vehicle.hpp"
 #include "post/dynamics.hpp"

@@ -12,15 +12,9 @@
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
 #include "post/fwd.hpp"
+#include "post/orbit/conic_state.hpp"
 
 namespace post {
-
-/// \brief A position (m) and velocity (m/s) on a conic.
-template <Frame F, Scalar T = double>
-struct ConicState {
-  Vector3<F, T> position;
-  Vector3<F, T> velocity;
-};
 
 namespace detail {
 
