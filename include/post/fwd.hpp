@@ -114,6 +114,8 @@ struct VariablesBeforeAttitude;
 template <Scalar T = double>
 struct VariablesAfterAttitude;
 template <Scalar T = double>
+struct OrbitVariables;
+template <Scalar T = double>
 struct FlightVariables;
 template <Scalar T = double>
 struct FlightVariableInfo;

@@ -16,10 +16,15 @@ TEST_CASE("English units convert by their legal definitions") {
   CHECK(post::to_si(1.8, Dimension::temperature, UnitSystem::english) == doctest::Approx(1.0));
   CHECK(post::to_si(180.0, Dimension::angle, UnitSystem::metric) == doctest::Approx(std::numbers::pi));
   CHECK(post::to_si(2.5, Dimension::pressure, UnitSystem::metric) == 2.5);
+  // ft^2/s^2 and ft^2/s: 0.3048^2.
+  CHECK(post::to_si(1.0, Dimension::specific_energy, UnitSystem::english) ==
+        doctest::Approx(0.09290304).epsilon(1e-15));
+  CHECK(post::to_si(1.0, Dimension::specific_angular_momentum, UnitSystem::english) ==
+        doctest::Approx(0.09290304).epsilon(1e-15));
 }
 
 TEST_CASE("conversion round-trips and the constants can be changed") {
-  for (int d = 0; d <= static_cast<int>(Dimension::gravitational_parameter); ++d) {
+  for (int d = 0; d <= static_cast<int>(Dimension::specific_angular_momentum); ++d) {
     const auto dimension = static_cast<Dimension>(d);
     const double si = post::to_si(123.456, dimension, UnitSystem::english);
     CHECK(post::from_si(si, dimension, UnitSystem::english) == doctest::Approx(123.456).epsilon(1e-15));

@@ -12,17 +12,21 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   namespace hana = boost::hana;
   constexpr auto kBefore = hana::keys(post::VariablesBeforeAttitude<>{});
   constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude<>{});
-  static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value ==
+  constexpr auto kOrbit = hana::keys(post::OrbitVariables<>{});
+  static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value +
+                    decltype(hana::size(kOrbit))::value ==
                 post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
-  const auto check = [&](auto key, bool before_attitude) {
+  const auto check = [&](auto key, bool before_attitude, bool orbit) {
     CAPTURE(i);
     CHECK(std::string(hana::to<const char*>(key)) == post::kFlightVariableInfo<>[i].name);
     CHECK(post::kFlightVariableInfo<>[i].before_attitude == before_attitude);
+    CHECK(post::kFlightVariableInfo<>[i].orbit == orbit);
     ++i;
   };
-  hana::for_each(kBefore, [&](auto key) { check(key, true); });
-  hana::for_each(kAfter, [&](auto key) { check(key, false); });
+  hana::for_each(kBefore, [&](auto key) { check(key, true, false); });
+  hana::for_each(kAfter, [&](auto key) { check(key, false, false); });
+  hana::for_each(kOrbit, [&](auto key) { check(key, true, true); });
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {
@@ -30,6 +34,8 @@ TEST_CASE("names and POST's short names resolve to the same field; unknown names
   CHECK(post::find_flight_variable("altitude").field == &post::FlightVariables<>::altitude);
   CHECK(post::find_flight_variable("TDURP").field == &post::FlightVariables<>::time_since_event);
   CHECK(post::find_flight_variable("WPROP").field == &post::FlightVariables<>::propellant_mass);
+  CHECK(post::find_flight_variable("ECCEN").field == &post::FlightVariables<>::eccentricity);
+  CHECK(post::find_flight_variable("HAPO").field == &post::FlightVariables<>::apoapsis_altitude);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("unknown variable 'ALTITUD'"),
                        post::InputError);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("use one of: time, "),

@@ -37,26 +37,28 @@ enum class UnitSystem { english, metric };
 /// both systems (as in POST), radians inside.
 enum class Dimension {
   dimensionless,
-  angle,                    ///< deg | deg
-  angular_rate,             ///< deg/s | deg/s
-  time,                     ///< s | s
-  length,                   ///< ft | m
-  area,                     ///< ft^2 | m^2
-  volume,                   ///< ft^3 | m^3
-  speed,                    ///< ft/s | m/s
-  acceleration,             ///< ft/s^2 | m/s^2
-  jerk,                     ///< ft/s^3 | m/s^3
-  mass,                     ///< slug | kg
-  weight,                   ///< lb (force) | N
-  weight_flow_rate,         ///< lb/s | N/s
-  mass_flow_rate,           ///< slug/s | kg/s
-  pressure,                 ///< lb/ft^2 | Pa
-  density,                  ///< slug/ft^3 | kg/m^3
-  temperature,              ///< degR | K
-  heat_rate,                ///< BTU/(ft^2 s) | W/m^2
-  heat_load,                ///< BTU/ft^2 | J/m^2
-  heat_rate_rate,           ///< BTU/(ft^2 s^2) | W/(m^2 s)
-  gravitational_parameter,  ///< ft^3/s^2 | m^3/s^2
+  angle,                      ///< deg | deg
+  angular_rate,               ///< deg/s | deg/s
+  time,                       ///< s | s
+  length,                     ///< ft | m
+  area,                       ///< ft^2 | m^2
+  volume,                     ///< ft^3 | m^3
+  speed,                      ///< ft/s | m/s
+  acceleration,               ///< ft/s^2 | m/s^2
+  jerk,                       ///< ft/s^3 | m/s^3
+  mass,                       ///< slug | kg
+  weight,                     ///< lb (force) | N
+  weight_flow_rate,           ///< lb/s | N/s
+  mass_flow_rate,             ///< slug/s | kg/s
+  pressure,                   ///< lb/ft^2 | Pa
+  density,                    ///< slug/ft^3 | kg/m^3
+  temperature,                ///< degR | K
+  heat_rate,                  ///< BTU/(ft^2 s) | W/m^2
+  heat_load,                  ///< BTU/ft^2 | J/m^2
+  heat_rate_rate,             ///< BTU/(ft^2 s^2) | W/(m^2 s)
+  gravitational_parameter,    ///< ft^3/s^2 | m^3/s^2
+  specific_energy,            ///< ft^2/s^2 | J/kg (m^2/s^2)
+  specific_angular_momentum,  ///< ft^2/s | m^2/s
 };
 
 namespace detail {
@@ -64,7 +66,7 @@ struct DimensionInfo {
   std::string_view english_symbol;
   std::string_view metric_symbol;
 };
-inline constexpr std::array<DimensionInfo, 21> kDimensionInfo{{
+inline constexpr std::array<DimensionInfo, 23> kDimensionInfo{{
     {"-", "-"},
     {"deg", "deg"},
     {"deg/s", "deg/s"},
@@ -86,6 +88,8 @@ inline constexpr std::array<DimensionInfo, 21> kDimensionInfo{{
     {"BTU/ft^2", "J/m^2"},
     {"BTU/(ft^2 s^2)", "W/(m^2 s)"},
     {"ft^3/s^2", "m^3/s^2"},
+    {"ft^2/s^2", "J/kg"},
+    {"ft^2/s", "m^2/s"},
 }};
 }  // namespace detail
 
@@ -105,6 +109,8 @@ inline double si_per_unit(Dimension dimension, UnitSystem system, const UnitCons
     case Dimension::jerk:
       return ft;
     case Dimension::area:
+    case Dimension::specific_energy:
+    case Dimension::specific_angular_momentum:
       return ft * ft;
     case Dimension::volume:
     case Dimension::gravitational_parameter:

@@ -16,6 +16,7 @@
 #include "post/core/vector.hpp"
 #include "post/dynamics/attitude_frames.hpp"
 #include "post/dynamics/launch_site.hpp"
+#include "post/dynamics/orbit_variables.hpp"
 #include "post/dynamics/range_reference.hpp"
 #include "post/planet/concepts.hpp"
 #include "post/planet/ellipsoid.hpp"
@@ -83,8 +84,9 @@ class FlightEnvironment {
 
   /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
   /// time `t` (s) and state `x` under the phase data `active`, and returns the velocity relative
-  /// to the air (ECI): all of them when `all`, else those the equations need and the groups the
-  /// phase's models read (`active.reads`).
+  /// to the air (ECI): all of them when `all` (the orbit variables where `active.records_orbit`,
+  /// else NaN), else those the equations need and the groups the phase's models read
+  /// (`active.reads`).
   template <class Data, class State>
   Vector3<Eci, T> variables_before_attitude(const Data& active, const T& t, const State& x, bool all,
                                             FlightVariables<T>& f) const {
@@ -127,6 +129,11 @@ class FlightEnvironment {
       f.inertial_flight_path_angle = atan2(dot(r, v), cross(r, v).norm());
       f.relative_flight_path_angle = atan2(dot(r, v_relative), cross(r, v_relative).norm());
       f.altitude_rate = dot(r, v) / r.norm();
+    }
+    if (reads.orbit || (all && active.records_orbit)) {
+      orbit_variables(r, v, v_relative, planet_.gravitational_parameter, ellipsoid_, f);
+    } else if (all || active.guidance_mode != 0) {
+      clear_orbit_variables(f);  // user guidance reads the dictionary whole: it finds them NaN
     }
     if (all || reads.heat_totals) {
       f.heat_load = x.heat_load;

@@ -17,7 +17,9 @@ namespace post {
 
 /// \brief What guidance receives at an evaluation: the phase's guidance mode (POST's guidance
 /// option number, nonzero), the time (s), the state (ECI, SI), and the dictionary's variables
-/// known before the attitude (the after-attitude fields are not computed yet).
+/// known before the attitude (the after-attitude fields are not computed yet; the
+/// `OrbitVariables` are NaN unless a model of the phase reads one: a law that needs the conic
+/// computes it from the state, orbit/conic_elements.hpp).
 template <Scalar T>
 struct GuidanceInput {
   int mode = 0;

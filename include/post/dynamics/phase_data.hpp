@@ -34,6 +34,7 @@ struct DictionaryReads {
   bool masses = false;           ///< weight, propellant mass, propellant consumed
   bool inertial_speed = false;
   bool heat_totals = false;  ///< heat load, heating indicator, TPS mass
+  bool orbit = false;        ///< the `OrbitVariables`: conic, radius, geodetic latitude, azimuths
 };
 
 /// \brief The data in force between two events.
@@ -77,6 +78,9 @@ struct PhaseData {
   /// `sensed_acceleration_rate` is computed: from the first event whose steering, end criterion
   /// or interrupts use it on (NaN before).
   bool computes_load_rate = false;
+  /// The samples compute the `OrbitVariables` (SimulationOptions::orbit_variables, or an event
+  /// criterion of the run reads one); else they are NaN there.
+  bool records_orbit = false;
 
   /// \brief Time reference `i` (s) at `t`.
   T time_reference(std::size_t i, const T& t) const {
@@ -108,6 +112,8 @@ void add_read(DictionaryReads& reads, FlightVariable<T> field) {
   if (field == &V::weight || field == &V::propellant_mass || field == &V::propellant_consumed) reads.masses = true;
   if (field == &V::inertial_speed) reads.inertial_speed = true;
   if (field == &V::heat_load || field == &V::heating_indicator || field == &V::tps_mass) reads.heat_totals = true;
+  for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>)
+    if (info.orbit && info.field == field) reads.orbit = true;
 }
 
 }  // namespace post

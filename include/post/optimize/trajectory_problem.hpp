@@ -271,9 +271,11 @@ class TrajectoryProblem {
     std::optional<std::size_t> phase;
   };
 
-  Reader reader(const std::string& variable, const EventPoint& at) const {
-    return {find_flight_variable(variable).field,
-            at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable))};
+  /// (The samples compute the orbit variables when one is read.)
+  Reader reader(const std::string& variable, const EventPoint& at) {
+    const FlightVariableInfo<double>& info = find_flight_variable(variable);
+    options_.orbit_variables = options_.orbit_variables || info.orbit;
+    return {info.field, at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable))};
   }
 
   double value(const Result& result, const Reader& r, const std::string& what) const {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -25,13 +26,30 @@
 
 namespace post {
 
-/// \brief A criterion a leg watches: the dictionary field, its target value, and its distance
-/// (field minus target) at the leg's current point.
+/// \brief The distance of a criterion's `value` from its `target`: their difference or, for an
+/// angle (`angle`), the difference wrapped into [-pi, pi), so that an angle that wraps (a
+/// longitude, a true anomaly) meets its value on every turn. The wrap's jump from pi to -pi, half
+/// a turn away from the value, is not a crossing (`finish_step`).
+template <Scalar T>
+T criterion_distance(const T& value, const T& target, bool angle) {
+  using std::floor;
+  const T difference = value - target;
+  if (!angle) return difference;
+  const T turn = T(2.0 * std::numbers::pi);
+  return difference - turn * floor((difference + T(std::numbers::pi)) / turn);
+}
+
+/// \brief A criterion a leg watches: the dictionary field, its target value, its distance
+/// (`criterion_distance`) at the leg's current point, whether it is an angle, and whether it
+/// leaves its value in the next step (a repeating event's next value equal to the one that has
+/// just occurred: only a later crossing is the next occurrence).
 template <Scalar T>
 struct Crossing {
   FlightVariable<T> field = nullptr;
   T target{};
   T distance{};
+  bool angle = false;
+  bool departing = false;
 };
 
 /// \brief What a leg flies: the dynamics and the data in force, the criteria (the phase's end
@@ -125,6 +143,7 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
                                   const typename Leg::State& next, const StateAt& state_at) {
   using T = typename Leg::T;
   using State = typename Leg::State;
+  using std::abs;
   using std::isnan;
   detail::require_finite(next, to_double(leg.t + h));
   TrajectorySample<T, State> end_sample{leg.variables(leg.t + h, next), next};
@@ -137,7 +156,7 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
   for (std::size_t i = 0; i < leg.criteria.size(); ++i) {
     Crossing<T>& c = leg.criteria[i];
     const T g0 = c.distance;
-    T g1 = end_sample.variables.*c.field - c.target;
+    T g1 = criterion_distance(end_sample.variables.*c.field, c.target, c.angle);
     c.distance = g1;
     if (isnan(g1)) {
       throw DomainError("the event criterion " + std::string(flight_variable_name(c.field)) + " became NaN",
@@ -145,13 +164,15 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
     }
     T event_h = h;
     State at = next;
+    const bool departing = std::exchange(c.departing, false);
     if (landing == i) {
       c.distance = T(0);
-    } else if (is_time(c.field) || !(g1 == T(0) || (g0 < T(0)) != (g1 < T(0)))) {
+    } else if (departing || is_time(c.field) || !(g1 == T(0) || (g0 < T(0)) != (g1 < T(0))) ||
+               (c.angle && !(abs(g1 - g0) < T(std::numbers::pi)))) {
       continue;
     } else {
       const auto distance = [&](const T& into, const State& state) {
-        return leg.variables(T(t + into), state).*c.field - c.target;
+        return criterion_distance(leg.variables(T(t + into), state).*c.field, c.target, c.angle);
       };
       at = find_event(state_at, distance, g0, next, g1, T(leg.options.event_tolerance), event_h);
     }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -104,14 +105,16 @@ class PhaseEngine {
   using T = scalar;
   using Sample = TrajectorySample<T, State>;
 
-  /// An interrupt being monitored: which one, its next value, its criterion and its distance
-  /// (criterion minus value) at the current point.
+  /// An interrupt being monitored: which one, its next value, its criterion, its distance
+  /// (criterion minus value) at the current point, and when it last occurred (a repeating
+  /// event's next value is not met again at that instant).
   struct ArmedEvent {
     std::size_t phase = 0;
     std::size_t index = 0;
     std::size_t next = 0;
     const FlightVariableInfo<T>* criterion = nullptr;
     T distance{};
+    T occurred_at = T(std::numeric_limits<double>::quiet_NaN());
   };
 
   /// Where a run is: the data in force, the time, the state, the armed interrupts, and the
@@ -186,6 +189,7 @@ auto PhaseEngine<D>::run(const std::vector<Phase>& phases, const SimulationOptio
   options.validate();
   Result result;
   Run run;
+  run.active.records_orbit = options.orbit_variables || criteria_read_orbit(phases);
   fly(phases, 0, options, result, run);
   return result;
 }
@@ -219,6 +223,7 @@ auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std
   result.phase_names = first(previous.phase_names, k);
   result.phase_evaluations = first(previous.phase_evaluations, k);
   Run run;
+  run.active.records_orbit = options.orbit_variables || criteria_read_orbit(phases);
   std::size_t current = 0;
   replay(phases, 0, run, [&] { begin_phase(phases, 0, run); });
   for (std::size_t e = 0; e < start_event; ++e) {
@@ -345,6 +350,7 @@ void PhaseEngine<D>::begin_interrupt(const std::vector<Phase>& phases, std::size
       throw InputError("the interrupt '" + event.name + "' is not armed here",
                        "restart a run only from a run of the same phases");
     }
+    armed->occurred_at = run.t;
     if (++armed->next == event.values.size()) run.armed.erase(armed);
   }
   apply(event.changes, phases[k].end, run, false);
@@ -395,8 +401,9 @@ void PhaseEngine<D>::fire_met_interrupts(const std::vector<Phase>& phases, std::
     std::size_t met = run.armed.size();
     for (std::size_t i = 0; i < run.armed.size(); ++i) {
       ArmedEvent& a = run.armed[i];
-      a.distance = now.*a.criterion->field - value(phases, a);
-      if (met == run.armed.size() && abs(a.distance) <= T(options.event_tolerance)) met = i;
+      a.distance = criterion_distance(now.*a.criterion->field, value(phases, a), is_angle(*a.criterion));
+      if (met == run.armed.size() && abs(a.distance) <= T(options.event_tolerance) && !(a.occurred_at == run.t))
+        met = i;
     }
     if (met == run.armed.size()) return;
     fire_interrupt(phases, k, met, run, result, {now, run.x});
@@ -426,7 +433,8 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     deplete(run);
     now = variables(run.active, run.t, run.x);
   }
-  T g = now.*criterion.field - end.value;
+  const bool angle = is_angle(criterion);
+  T g = criterion_distance(now.*criterion.field, end.value, angle);
   if (abs(g) <= T(options.event_tolerance)) return std::nullopt;
   if (is_time(criterion.field) && g > T(0)) {
     std::ostringstream problem;
@@ -439,9 +447,10 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     // The criteria this leg watches: the phase's end, the armed interrupts, then the depletion
     // of the stage's propellant while the engines burn.
     run.criteria.clear();
-    run.criteria.push_back({criterion.field, end.value, g});
+    run.criteria.push_back({criterion.field, end.value, g, angle});
     for (const ArmedEvent& a : run.armed)
-      run.criteria.push_back({a.criterion->field, value(phases, a), a.distance});
+      run.criteria.push_back(
+          {a.criterion->field, value(phases, a), a.distance, is_angle(*a.criterion), a.occurred_at == run.t});
     const std::size_t depletion = run.criteria.size();
     if (detail::burns(run.active))
       run.criteria.push_back({&FlightVariables<T>::propellant_mass, T(0), now.propellant_mass});
@@ -467,7 +476,7 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     }
     now = variables(run.active, run.t, run.x);
     fire_met_interrupts(phases, k, options, run, result, now);
-    g = now.*criterion.field - end.value;
+    g = criterion_distance(now.*criterion.field, end.value, angle);
     if (abs(g) <= T(options.event_tolerance)) return std::nullopt;
   }
 }

@@ -203,7 +203,7 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
 /// the steering equations; all of it for user guidance (`guided`).
 template <Scalar T, class Models>
 DictionaryReads dictionary_reads(const PhaseData<T, Models>& active, bool guided) {
-  if (guided) return {true, true, true, true, true};
+  if (guided) return {true, true, true, true, true, false};
   DictionaryReads reads;
   for (const auto& channel : active.channel) {
     add_read(reads, channel.argument);

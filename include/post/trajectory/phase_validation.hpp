@@ -23,6 +23,29 @@ bool is_time(FlightVariable<T> field) {
   return field == &FlightVariables<T>::time || field == &FlightVariables<T>::time_since_event;
 }
 
+/// \brief True when the criterion `info` is an angle, whose distance from its value is taken
+/// modulo a turn (`criterion_distance`).
+template <Scalar T>
+bool is_angle(const FlightVariableInfo<T>& info) {
+  return info.dimension == Dimension::angle;
+}
+
+/// \brief True when an event criterion of `phases` (an end, an interrupt) is an orbit variable,
+/// which the samples then compute. Unknown names are left to the phases' checks.
+template <Scalar T, class Models>
+bool criteria_read_orbit(const std::vector<PhaseInput<T, Models>>& phases) {
+  const auto orbit = [](const std::string& name) {
+    const FlightVariableInfo<T>* info = lookup_flight_variable<T>(name);
+    return info && info->orbit;
+  };
+  for (const PhaseInput<T, Models>& phase : phases) {
+    if (orbit(phase.end.variable)) return true;
+    for (const InterruptEvent<T, Models>& event : phase.interrupts)
+      if (orbit(event.variable)) return true;
+  }
+  return false;
+}
+
 /// \brief True when `variable` names `sensed_acceleration_rate`, which is computed only where used.
 template <Scalar T>
 bool is_load_rate(const std::string& variable) {

@@ -30,6 +30,10 @@ struct SimulationOptions {
   /// it is at least this long after the last one stored (the samples at events, a phase's end
   /// among them, are always stored), so a run of many short steps keeps a bounded record.
   double sample_interval = 0.0;
+  /// Compute the `OrbitVariables` (the conic, radius, geodetic latitude, azimuths: about 0.6 us
+  /// a sample) at every sample; without it they are NaN in the samples of a run none of whose
+  /// event criteria or targets reads one, and computed where a model reads them.
+  bool orbit_variables = false;
 
   /// \brief Throws `InputError` naming the field and its value for a time limit or tolerance that
   /// is not positive and finite, unordered altitude bounds, a zero count, or a sample interval

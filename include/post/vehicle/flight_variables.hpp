@@ -75,11 +75,51 @@ struct VariablesAfterAttitude {
                            (T, roll));                                    // rad, inertial Euler roll
 };
 
+/// \brief The auxiliary calculations of the position and velocity (seed Table 10): the radius
+/// and geodetic latitude, the velocity's azimuths and the conic through the state about the
+/// planet's centre (orbit/conic_elements.hpp, Vallado's conventions at circular and equatorial
+/// orbits; the angles in the inertial frame, whose x axis is the Greenwich meridian at t = 0).
+/// Computed at the samples and where a phase reads them (dynamics/orbit_variables.hpp). On an
+/// open conic the apoapsis radius and altitude, the period and the time to apoapsis are infinite
+/// and the apoapsis speed is NaN; on a rectilinear path (no plane) the plane's angles are NaN.
+template <Scalar T>
+struct OrbitVariables {
+  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),  // m, from the planet's centre
+                           (T, geodetic_latitude),       // rad, of the surface normal through the vehicle
+                           (T, inertial_azimuth),        // rad, of the inertial velocity, clockwise from north
+                           (T, relative_azimuth),        // rad, of the Earth-relative velocity
+                           (T, semi_major_axis),         // m, negative on a hyperbola
+                           (T, eccentricity),            // -
+                           (T, inclination),             // rad
+                           (T, longitude_of_node),       // rad, of the ascending node from the inertial x axis
+                           (T, argument_of_periapsis),   // rad
+                           (T, true_anomaly),            // rad
+                           (T, argument_of_latitude),    // rad, from the node to the vehicle (omega + nu)
+                           (T, eccentric_anomaly),       // rad (E; H on a hyperbola, D on a parabola)
+                           (T, mean_anomaly),            // rad
+                           (T, semi_latus_rectum),       // m
+                           (T, apoapsis_radius),         // m
+                           (T, periapsis_radius),        // m
+                           (T, apoapsis_altitude),       // m above the oblate surface under the apoapsis
+                           (T, periapsis_altitude),      // m above the oblate surface under the periapsis
+                           (T, periapsis_latitude),      // rad, geocentric
+                           (T, orbital_energy),          // J/kg, v^2/2 - mu/r
+                           (T, angular_momentum),        // m^2/s
+                           (T, period),                  // s
+                           (T, time_to_periapsis),       // s
+                           (T, time_since_periapsis),    // s
+                           (T, time_to_apoapsis),        // s
+                           (T, circular_speed),          // m/s, sqrt(mu / r)
+                           (T, periapsis_speed),         // m/s
+                           (T, apoapsis_speed),          // m/s
+                           (T, speed_to_circularize));   // m/s, |circular velocity - velocity|
+};
+
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
-/// motion. Its two parts are reflected (Boost.Hana, at most 40 fields each), so the names are
+/// motion. Its three parts are reflected (Boost.Hana, at most 40 fields each), so the names are
 /// checked against `kFlightVariableInfo`.
 template <Scalar T>
-struct FlightVariables : VariablesBeforeAttitude<T>, VariablesAfterAttitude<T> {};
+struct FlightVariables : VariablesBeforeAttitude<T>, VariablesAfterAttitude<T>, OrbitVariables<T> {};
 
 /// \brief A dictionary variable as a handle: its field.
 template <Scalar T>
@@ -87,7 +127,8 @@ using FlightVariable = T FlightVariables<T>::*;
 
 /// \brief A dictionary entry: descriptive name, POST's short name (empty where this dictionary
 /// does not claim one), output dimension, field, and whether it is known before the attitude is
-/// (steering laws may depend only on such variables).
+/// (steering laws may depend only on such variables), and whether it is one of the
+/// `OrbitVariables`.
 template <Scalar T>
 struct FlightVariableInfo {
   std::string_view name;
@@ -95,11 +136,12 @@ struct FlightVariableInfo {
   Dimension dimension;
   FlightVariable<T> field;
   bool before_attitude = true;
+  bool orbit = false;
 };
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 46> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 75> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -147,6 +189,35 @@ inline constexpr std::array<FlightVariableInfo<T>, 46> kFlightVariableInfo{{
     {"pitch", "", Dimension::angle, &FlightVariables<T>::pitch, false},
     {"yaw", "", Dimension::angle, &FlightVariables<T>::yaw, false},
     {"roll", "", Dimension::angle, &FlightVariables<T>::roll, false},
+    {"radius", "GCRAD", Dimension::length, &FlightVariables<T>::radius, true, true},
+    {"geodetic_latitude", "GDLAT", Dimension::angle, &FlightVariables<T>::geodetic_latitude, true, true},
+    {"inertial_azimuth", "", Dimension::angle, &FlightVariables<T>::inertial_azimuth, true, true},
+    {"relative_azimuth", "", Dimension::angle, &FlightVariables<T>::relative_azimuth, true, true},
+    {"semi_major_axis", "SEMIMJ", Dimension::length, &FlightVariables<T>::semi_major_axis, true, true},
+    {"eccentricity", "ECCEN", Dimension::dimensionless, &FlightVariables<T>::eccentricity, true, true},
+    {"inclination", "INC", Dimension::angle, &FlightVariables<T>::inclination, true, true},
+    {"longitude_of_node", "LAN", Dimension::angle, &FlightVariables<T>::longitude_of_node, true, true},
+    {"argument_of_periapsis", "ARGP", Dimension::angle, &FlightVariables<T>::argument_of_periapsis, true, true},
+    {"true_anomaly", "TA", Dimension::angle, &FlightVariables<T>::true_anomaly, true, true},
+    {"argument_of_latitude", "", Dimension::angle, &FlightVariables<T>::argument_of_latitude, true, true},
+    {"eccentric_anomaly", "", Dimension::angle, &FlightVariables<T>::eccentric_anomaly, true, true},
+    {"mean_anomaly", "", Dimension::angle, &FlightVariables<T>::mean_anomaly, true, true},
+    {"semi_latus_rectum", "", Dimension::length, &FlightVariables<T>::semi_latus_rectum, true, true},
+    {"apoapsis_radius", "", Dimension::length, &FlightVariables<T>::apoapsis_radius, true, true},
+    {"periapsis_radius", "", Dimension::length, &FlightVariables<T>::periapsis_radius, true, true},
+    {"apoapsis_altitude", "HAPO", Dimension::length, &FlightVariables<T>::apoapsis_altitude, true, true},
+    {"periapsis_altitude", "HPER", Dimension::length, &FlightVariables<T>::periapsis_altitude, true, true},
+    {"periapsis_latitude", "", Dimension::angle, &FlightVariables<T>::periapsis_latitude, true, true},
+    {"orbital_energy", "", Dimension::specific_energy, &FlightVariables<T>::orbital_energy, true, true},
+    {"angular_momentum", "", Dimension::specific_angular_momentum, &FlightVariables<T>::angular_momentum, true, true},
+    {"period", "", Dimension::time, &FlightVariables<T>::period, true, true},
+    {"time_to_periapsis", "", Dimension::time, &FlightVariables<T>::time_to_periapsis, true, true},
+    {"time_since_periapsis", "", Dimension::time, &FlightVariables<T>::time_since_periapsis, true, true},
+    {"time_to_apoapsis", "", Dimension::time, &FlightVariables<T>::time_to_apoapsis, true, true},
+    {"circular_speed", "", Dimension::speed, &FlightVariables<T>::circular_speed, true, true},
+    {"periapsis_speed", "", Dimension::speed, &FlightVariables<T>::periapsis_speed, true, true},
+    {"apoapsis_speed", "", Dimension::speed, &FlightVariables<T>::apoapsis_speed, true, true},
+    {"speed_to_circularize", "", Dimension::speed, &FlightVariables<T>::speed_to_circularize, true, true},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.
@@ -157,13 +228,20 @@ std::string_view flight_variable_name(FlightVariable<T> field) {
   return "?";
 }
 
+/// \brief The dictionary entry for `name`, a descriptive name or POST's short name, or null.
+template <Scalar T = double>
+const FlightVariableInfo<T>* lookup_flight_variable(std::string_view name) {
+  for (const auto& info : kFlightVariableInfo<T>) {
+    if (info.name == name || (!info.alias.empty() && info.alias == name)) return &info;
+  }
+  return nullptr;
+}
+
 /// \brief The dictionary entry for `name`, a descriptive name or POST's short name; resolved once
 /// at setup. Throws `InputError` listing the names for an unknown one.
 template <Scalar T = double>
 const FlightVariableInfo<T>& find_flight_variable(std::string_view name) {
-  for (const auto& info : kFlightVariableInfo<T>) {
-    if (info.name == name || (!info.alias.empty() && info.alias == name)) return info;
-  }
+  if (const FlightVariableInfo<T>* info = lookup_flight_variable<T>(name)) return *info;
   std::string known;
   for (const auto& info : kFlightVariableInfo<T>)
     known += (known.empty() ? "" : ", ") + std::string(info.name);
