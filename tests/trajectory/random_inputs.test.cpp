@@ -181,13 +181,30 @@ std::vector<post::PhaseInput<double, Models>> phases(Draw& d, bool in_air) {
 }
 
 post::LaunchSite<> site(Draw& d) {
-  return {d.value("latitude", -1.5, 1.5, {2.0, kNaN}),
-          d.value("longitude", -3.0, 3.0, {kInf}),
-          d.value("site_altitude", 0.0, 2.0e5, {-100.0, -1.3e7, kNaN}),
-          d.value("azimuth", 0.0, 6.0, {kNaN}),
-          d.value("speed", 0.0, 8.0e3, {-1.0, kInf}),
-          d.value("flight_path", -0.5, 0.5, {kNaN}),
-          d.value("heading", 0.0, 6.0, {})};
+  post::LaunchSite<> s{d.value("latitude", -1.5, 1.5, {2.0, kNaN}),
+                       d.value("longitude", -3.0, 3.0, {kInf}),
+                       d.value("site_altitude", 0.0, 2.0e5, {-100.0, -1.3e7, kNaN}),
+                       d.value("azimuth", 0.0, 6.0, {kNaN}),
+                       d.value("speed", 0.0, 8.0e3, {-1.0, kInf}),
+                       d.value("flight_path", -0.5, 0.5, {kNaN}),
+                       d.value("heading", 0.0, 6.0, {})};
+  if (d.chance(0.2)) s.time = d.value("start_time", 0.0, 500.0, {kNaN, -kInf}, 0.1);
+  if (d.chance(0.2)) s.velocity = static_cast<post::StartVelocity>(d.below(3));
+  if (d.chance(0.1)) {
+    // An orbit, or one that is open, inside the planet, or not one at all.
+    s.elements = post::ConicElements<double>{d.value("p", 6.4e6, 4.0e7, {0.0, 1.0e6, kNaN}, 0.1),
+                                             d.value("e", 0.0, 1.5, {-0.1, kInf}, 0.1),
+                                             d.value("i", 0.0, 3.1, {4.0}, 0.1),
+                                             d.value("node", 0.0, 6.0, {kNaN}),
+                                             d.value("argp", 0.0, 6.0, {}),
+                                             d.value("nu", -1.0, 1.0, {3.0})};
+  } else if (d.chance(0.1)) {
+    s.inertial_state =
+        post::ConicState<post::Eci>{{d.value("x", 6.4e6, 8.0e6, {kNaN}, 0.1), d.value("y", -1.0e6, 1.0e6, {}), 0.0},
+                                    {0.0, d.value("vy", 0.0, 1.0e4, {kInf}, 0.1), d.value("vz", -1.0e3, 1.0e3, {})}};
+    if (d.chance(0.05)) s.elements = post::ConicElements<double>{7.0e6, 0.0, 0.0, 0.0, 0.0, 0.0};  // two ways
+  }
+  return s;
 }
 
 post::SimulationOptions options(Draw& d) {

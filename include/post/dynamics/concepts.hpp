@@ -45,7 +45,8 @@ concept FlightState = std::copyable<S> && std::default_initializable<S> &&
 ///
 /// Valid expressions, for `d` a `const D`, `data` a `const D::Data`, `t` a scalar (s), `x` a
 /// `const D::State` and `f` a `FlightVariables<scalar>`:
-/// - `d.initial_state(m)`: the state at t = 0 with mass `m` (kg);
+/// - `d.initial_state(m)`: the state at the start with mass `m` (kg), at `d.start_time()` (s)
+///   where the dynamics has it (an optional member), else at t = 0;
 /// - `d.derivative(data, t, x)`: dx/dt, allocating nothing; `d.derivative(data, t, x, &f)` also
 ///   fills the whole dictionary `f`;
 /// - `d.variables_before_attitude(data, t, x, f)`: the dictionary's variables the steering laws

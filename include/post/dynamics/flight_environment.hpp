@@ -67,20 +67,35 @@ class FlightEnvironment {
     return FlightEnvironment(planet_, atmosphere_, site, gravity_, wind_);
   }
 
-  /// \brief The position (m) and velocity (m/s) in ECI at t = 0: at the site, moving with the
-  /// rotating planet plus the site's relative velocity, `V (cos(gamma) cos(psi), cos(gamma)
-  /// sin(psi), -sin(gamma))` in the geocentric north-east-down axes.
+  /// \brief The position (m) and velocity (m/s) in ECI at the start (`LaunchSite::time`): the
+  /// site's inertial state or conic elements when it gives them; else at the planet-fixed site,
+  /// turned by Omega_p t from ECI, with the velocity `V (cos(gamma) cos(psi), cos(gamma)
+  /// sin(psi), -sin(gamma))` in the geocentric north-east-down axes, plus the planet's turning
+  /// (a planet-relative start) and the wind (an atmosphere-relative one).
   std::pair<Vector3<Eci, T>, Vector3<Eci, T>> initial_position_velocity() const {
     using std::cos;
     using std::sin;
+    if (site_.inertial_state) return {site_.inertial_state->position, site_.inertial_state->velocity};
+    if (site_.elements) {
+      const ConicState<Eci, T> start = conic_state<Eci>(*site_.elements, planet_.gravitational_parameter);
+      return {start.position, start.velocity};
+    }
     const T radius = ellipsoid_.surface_radius(site_.geocentric_latitude) + site_.altitude;
     const T c = cos(site_.geocentric_latitude);
-    const Vector3<Eci, T> r(radius * c * cos(site_.longitude), radius * c * sin(site_.longitude),
-                            radius * sin(site_.geocentric_latitude));
+    const Vector3<Ecr, T> r_ecr(radius * c * cos(site_.longitude), radius * c * sin(site_.longitude),
+                                radius * sin(site_.geocentric_latitude));
+    const Vector3<Eci, T> r = ecr_from_eci(planet_, site_.time).inverse() * r_ecr;
     const T v = site_.relative_speed, gamma = site_.relative_flight_path_angle, psi = site_.relative_heading;
     const Vector3<Geographic, T> v_ned(v * cos(gamma) * cos(psi), v * cos(gamma) * sin(psi), -v * sin(gamma));
-    return {r, cross(planet_angular_velocity(planet_), r) + geographic_from_eci(r).inverse() * v_ned};
+    const Vector3<Eci, T> given = geographic_from_eci(r).inverse() * v_ned;
+    if (site_.velocity == StartVelocity::inertial) return {r, given};
+    const Vector3<Eci, T> turning = cross(planet_angular_velocity(planet_), r);
+    if (site_.velocity == StartVelocity::planet_relative) return {r, turning + given};
+    return {r, turning + given + geographic_from_eci(r).inverse_times(wind_(ellipsoid_.radial_altitude(r)))};
   }
+
+  /// \brief The Greenwich hour angle at t = 0 (rad): the epoch's, less the turn since.
+  T hour_angle_at_zero() const { return site_.greenwich_hour_angle - planet_.rotation_rate * site_.time; }
 
   /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
   /// time `t` (s) and state `x` under the phase data `active`, and returns the velocity relative
@@ -132,6 +147,8 @@ class FlightEnvironment {
     }
     if (reads.orbit || (all && active.records_orbit)) {
       orbit_variables(r, v, v_relative, planet_.gravitational_parameter, ellipsoid_, f);
+      f.greenwich_hour_angle = detail::turn_angle(hour_angle_at_zero() + planet_.rotation_rate * t);
+      f.right_ascension_of_node = detail::turn_angle(f.longitude_of_node + hour_angle_at_zero());
     } else if (all || active.guidance_mode != 0) {
       clear_orbit_variables(f);  // user guidance reads the dictionary whole: it finds them NaN
     }

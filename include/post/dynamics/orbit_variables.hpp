@@ -19,14 +19,20 @@ namespace post {
 
 namespace detail {
 
+/// `angle` (rad) in [0, 2 pi).
+template <Scalar T>
+T turn_angle(const T& angle) {
+  using std::floor;
+  const T turn = T(2.0 * std::numbers::pi);
+  return angle - turn * floor(angle / turn);
+}
+
 /// The azimuth (rad, [0, 2 pi), clockwise from north) of `velocity`'s horizontal part at `r`.
 template <Scalar T>
 T azimuth(const Vector3<Eci, T>& r, const Vector3<Eci, T>& velocity) {
   using std::atan2;
   const Vector3<Geographic, T> ned = geographic_from_eci(r) * velocity;
-  T angle = atan2(ned.y(), ned.x());
-  if (angle < T(0)) angle += T(2.0 * std::numbers::pi);
-  return angle;
+  return turn_angle(atan2(ned.y(), ned.x()));
 }
 
 }  // namespace detail
@@ -38,7 +44,8 @@ void clear_orbit_variables(FlightVariables<T>& f) {
     if (info.orbit) f.*info.field = T(std::numeric_limits<double>::quiet_NaN());
 }
 
-/// \brief Fills the `OrbitVariables` of `f` at the inertial position `r` (m) and velocity `v`
+/// \brief Fills the `OrbitVariables` of `f` but the two of the epoch (`greenwich_hour_angle`,
+/// `right_ascension_of_node`: FlightEnvironment) at the inertial position `r` (m) and velocity `v`
 /// (m/s), with `v_relative` the Earth-relative velocity (ECI components), about a body of
 /// gravitational parameter `mu` (m^3/s^2) whose surface is `ellipsoid`. The apsis altitudes are
 /// above the surface at the apse's geocentric latitude, sin(phi_p) = sin(i) sin(omega) and

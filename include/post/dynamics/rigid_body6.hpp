@@ -40,8 +40,8 @@ namespace post {
 
 /// \brief The rotational data of a rigid body: its inertia tensor about the centre of mass in
 /// body axes (kg m^2; symmetric positive definite, products of inertia off the diagonal with
-/// POST's sign, `I_xy = -integral of x y dm`), its attitude at t = 0 relative to the inertial
-/// launch frame (the frame of 3DOF's inertial Euler angles) and its body rates at t = 0 (rad/s).
+/// POST's sign, `I_xy = -integral of x y dm`), its attitude at the start relative to the inertial
+/// launch frame (the frame of 3DOF's inertial Euler angles) and its body rates at the start (rad/s).
 template <Scalar T>
 struct RigidBodyStart {
   Eigen::Matrix<T, 3, 3> inertia = Eigen::Matrix<T, 3, 3>::Identity();
@@ -105,7 +105,10 @@ class RigidBody6 {
                       environment_.wind(), start_);
   }
 
-  /// \brief The state at t = 0 with mass `mass` (kg): at the launch site, with the start's
+  /// \brief The time of the initial state, s.
+  const scalar& start_time() const { return environment_.site().time; }
+
+  /// \brief The state at the start with mass `mass` (kg): as the launch site gives it, with the start's
   /// attitude (`q_body_eci = q_body_launch ⊗ q_launch_eci`) and body rates.
   State initial_state(const scalar& mass) const {
     const auto [r, v] = environment_.initial_position_velocity();

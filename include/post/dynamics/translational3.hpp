@@ -92,7 +92,10 @@ class Translational3 {
     return {environment_, std::move(guidance)};
   }
 
-  /// \brief The state at t = 0 with mass `mass` (kg), at the launch site.
+  /// \brief The time of the initial state, s.
+  const scalar& start_time() const { return environment_.site().time; }
+
+  /// \brief The state at the start with mass `mass` (kg), as the launch site gives it.
   State initial_state(const scalar& mass) const {
     const auto [r, v] = environment_.initial_position_velocity();
     return {r, v, mass};

@@ -26,7 +26,7 @@ namespace post {
 namespace detail {
 
 /// Fixed (non-adaptive) steps to the next event: `nominal()` gives each step, shortened to land
-/// on criteria in time, and `advance(t, x, h)` takes it; a step that brackets another criterion
+/// on criteria in time and on the time limit, and `advance(t, x, h)` takes it; a step that brackets another criterion
 /// is retaken to the event time the secant iteration finds.
 template <class Leg, class Nominal, class Advance>
 LegEnd fly_steps(Leg& leg, const Nominal& nominal, const Advance& advance) {
@@ -34,7 +34,9 @@ LegEnd fly_steps(Leg& leg, const Nominal& nominal, const Advance& advance) {
   using State = typename Leg::State;
   while (true) {
     count_step(leg);
-    const auto [h, landing] = landing_step(leg, T(nominal()));
+    // The last step before the time limit ends on it.
+    using std::min;
+    const auto [h, landing] = landing_step(leg, min(T(nominal()), T(T(leg.options.max_time) - leg.t)));
     if (!(leg.t + h > leg.t)) {
       std::ostringstream problem;
       problem << "the step of " << h << " s no longer advances the time";

@@ -72,7 +72,7 @@ class PhaseEngine {
         dynamics_.with_guidance(std::move(guidance)));
   }
 
-  /// \brief The state at t = 0 with mass `mass` (kg).
+  /// \brief The state at the start with mass `mass` (kg).
   State initial_state(const scalar& mass) const { return dynamics_.initial_state(mass); }
 
   /// \brief The phase data in force at the start of a run whose first phase is `input`, and the
@@ -253,6 +253,7 @@ void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& 
     if (!input.stage)
       throw InputError("the first phase gives no stage", "give the first phase a Stage (masses, engines)");
     run.x = dynamics_.initial_state(T(input.stage->structure_mass + input.stage->propellant_mass));
+    if constexpr (requires { dynamics_.start_time(); }) run.t = dynamics_.start_time();
   }
   // The variables at the end of what went before, from which the new data carry on.
   const FlightVariables<T> previous = first ? FlightVariables<T>{} : variables(run.active, run.t, run.x);
@@ -420,6 +421,12 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
   using std::abs;
   const EndCriterion<T>& end = phases[k].end;
   const FlightVariableInfo<T>& criterion = find_flight_variable<T>(end.variable);
+  if (to_double(run.t) > options.max_time) {
+    std::ostringstream problem;
+    problem << "the phase starts at t = " << run.t << " s, past SimulationOptions::max_time = " << options.max_time
+            << " s";
+    throw InputError(problem.str(), "raise max_time above the start time (LaunchSite::time) and the phases' ends");
+  }
   FlightVariables<T> now = variables(run.active, run.t, run.x);
   if (!(to_double(now.altitude) >= options.min_altitude && to_double(now.altitude) <= options.max_altitude)) {
     std::ostringstream problem;

@@ -84,35 +84,37 @@ struct VariablesAfterAttitude {
 /// and the apoapsis speed is NaN; on a rectilinear path (no plane) the plane's angles are NaN.
 template <Scalar T>
 struct OrbitVariables {
-  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),  // m, from the planet's centre
-                           (T, geodetic_latitude),       // rad, of the surface normal through the vehicle
-                           (T, inertial_azimuth),        // rad, of the inertial velocity, clockwise from north
-                           (T, relative_azimuth),        // rad, of the Earth-relative velocity
-                           (T, semi_major_axis),         // m, negative on a hyperbola
-                           (T, eccentricity),            // -
-                           (T, inclination),             // rad
-                           (T, longitude_of_node),       // rad, of the ascending node from the inertial x axis
-                           (T, argument_of_periapsis),   // rad
-                           (T, true_anomaly),            // rad
-                           (T, argument_of_latitude),    // rad, from the node to the vehicle (omega + nu)
-                           (T, eccentric_anomaly),       // rad (E; H on a hyperbola, D on a parabola)
-                           (T, mean_anomaly),            // rad
-                           (T, semi_latus_rectum),       // m
-                           (T, apoapsis_radius),         // m
-                           (T, periapsis_radius),        // m
-                           (T, apoapsis_altitude),       // m above the oblate surface under the apoapsis
-                           (T, periapsis_altitude),      // m above the oblate surface under the periapsis
-                           (T, periapsis_latitude),      // rad, geocentric
-                           (T, orbital_energy),          // J/kg, v^2/2 - mu/r
-                           (T, angular_momentum),        // m^2/s
-                           (T, period),                  // s
-                           (T, time_to_periapsis),       // s
-                           (T, time_since_periapsis),    // s
-                           (T, time_to_apoapsis),        // s
-                           (T, circular_speed),          // m/s, sqrt(mu / r)
-                           (T, periapsis_speed),         // m/s
-                           (T, apoapsis_speed),          // m/s
-                           (T, speed_to_circularize));   // m/s, |circular velocity - velocity|
+  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),    // m, from the planet's centre
+                           (T, geodetic_latitude),         // rad, of the surface normal through the vehicle
+                           (T, inertial_azimuth),          // rad, of the inertial velocity, clockwise from north
+                           (T, relative_azimuth),          // rad, of the Earth-relative velocity
+                           (T, semi_major_axis),           // m, negative on a hyperbola
+                           (T, eccentricity),              // -
+                           (T, inclination),               // rad
+                           (T, longitude_of_node),         // rad, of the ascending node from the inertial x axis
+                           (T, argument_of_periapsis),     // rad
+                           (T, true_anomaly),              // rad
+                           (T, argument_of_latitude),      // rad, from the node to the vehicle (omega + nu)
+                           (T, eccentric_anomaly),         // rad (E; H on a hyperbola, D on a parabola)
+                           (T, mean_anomaly),              // rad
+                           (T, semi_latus_rectum),         // m
+                           (T, apoapsis_radius),           // m
+                           (T, periapsis_radius),          // m
+                           (T, apoapsis_altitude),         // m above the oblate surface under the apoapsis
+                           (T, periapsis_altitude),        // m above the oblate surface under the periapsis
+                           (T, periapsis_latitude),        // rad, geocentric
+                           (T, orbital_energy),            // J/kg, v^2/2 - mu/r
+                           (T, angular_momentum),          // m^2/s
+                           (T, period),                    // s
+                           (T, time_to_periapsis),         // s
+                           (T, time_since_periapsis),      // s
+                           (T, time_to_apoapsis),          // s
+                           (T, circular_speed),            // m/s, sqrt(mu / r)
+                           (T, periapsis_speed),           // m/s
+                           (T, apoapsis_speed),            // m/s
+                           (T, speed_to_circularize),      // m/s, |circular velocity - velocity|
+                           (T, greenwich_hour_angle),      // rad, from the vernal equinox (the epoch's, turning)
+                           (T, right_ascension_of_node));  // rad, of the ascending node from the vernal equinox
 };
 
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
@@ -141,7 +143,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 75> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 77> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -218,6 +220,8 @@ inline constexpr std::array<FlightVariableInfo<T>, 75> kFlightVariableInfo{{
     {"periapsis_speed", "", Dimension::speed, &FlightVariables<T>::periapsis_speed, true, true},
     {"apoapsis_speed", "", Dimension::speed, &FlightVariables<T>::apoapsis_speed, true, true},
     {"speed_to_circularize", "", Dimension::speed, &FlightVariables<T>::speed_to_circularize, true, true},
+    {"greenwich_hour_angle", "", Dimension::angle, &FlightVariables<T>::greenwich_hour_angle, true, true},
+    {"right_ascension_of_node", "", Dimension::angle, &FlightVariables<T>::right_ascension_of_node, true, true},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.
