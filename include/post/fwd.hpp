@@ -110,6 +110,8 @@ struct SteeringEquation;
 template <Scalar T = double>
 struct AccelerationSteering;
 template <Scalar T = double>
+struct ImpulsiveBurn;
+template <Scalar T = double>
 struct VariablesBeforeAttitude;
 template <Scalar T = double>
 struct VariablesAfterAttitude;

@@ -162,6 +162,23 @@ std::vector<post::PhaseInput<double, Models>> phases(Draw& d, bool in_air) {
     if (d.chance(0.7)) p.step = d.value("step", 0.05, 5.0, {0.0, -1.0, 1e-300, kNaN, kInf});
     if (d.chance(0.1)) p.jettison_mass = d.value("jettison", 0.0, 500.0, {-1.0, 1.0e7, kNaN});
     if (d.chance(0.1)) p.max_acceleration = d.value("max_acceleration", 5.0, 60.0, {kNaN});
+    if (d.chance(0.05)) {
+      post::ImpulsiveBurn<> burn{.specific_impulse = d.value("impulse_isp", 0.0, 450.0, {-1.0, kNaN}),
+                                 .pitch = d.value("impulse_pitch", -1.5, 1.5, {kInf}),
+                                 .yaw = d.value("impulse_yaw", -1.5, 1.5, {})};
+      switch (d.below(3)) {
+        case 0:
+          burn.delta_v = d.value("impulse_delta_v", 0.0, 3.0e3, {-1.0, kNaN});
+          break;
+        case 1:
+          burn.propellant = d.value("impulse_propellant", 0.0, 2.0e4, {-1.0, kInf});
+          break;
+        default:
+          burn.target_speed = d.value("impulse_target_speed", 0.0, 9.0e3, {-1.0, kNaN});
+      }
+      if (d.chance(0.02)) burn.delta_v = 10.0;  // sized two ways
+      p.impulse = burn;
+    }
     p.end = end_criterion(d);
     if (d.chance(0.2)) {
       post::InterruptEvent<double, Models> cut;
@@ -188,7 +205,7 @@ post::LaunchSite<> site(Draw& d) {
                        d.value("speed", 0.0, 8.0e3, {-1.0, kInf}),
                        d.value("flight_path", -0.5, 0.5, {kNaN}),
                        d.value("heading", 0.0, 6.0, {})};
-  if (d.chance(0.2)) s.time = d.value("start_time", 0.0, 500.0, {kNaN, -kInf}, 0.1);
+  if (d.chance(0.1)) s.time = d.value("start_time", 0.0, 100.0, {kNaN, -kInf, 1.0e6}, 0.1);
   if (d.chance(0.2)) s.velocity = static_cast<post::StartVelocity>(d.below(3));
   if (d.chance(0.1)) {
     // An orbit, or one that is open, inside the planet, or not one at all.
@@ -276,7 +293,9 @@ void check_physics(const Result& result, const Phases& phases, const post::Simul
     const double duration = result.final.variables.time - first.variables.time;
     // The speed between samples may exceed the fastest sample's: 10 % of slack, and the
     // integration error of a coast (relative 1e-6 of the potential).
-    const double work = largest_thrust(phases) / lightest * fastest * 1.1 * duration;
+    // An impulsive burn of dV changes v^2/2 by at most (v + dV) dV.
+    const double impulses = result.final.variables.impulsive_delta_v;
+    const double work = largest_thrust(phases) / lightest * fastest * 1.1 * duration + (fastest + impulses) * impulses;
     CHECK(std::abs(energy(result.final) - energy(first)) <= work + 1e-6 * mu / first.state.position.norm());
   }
 }

@@ -117,6 +117,7 @@ class FlightEnvironment {
       f.time_reference_3 = active.time_reference(2, t);
     }
     f.mass = x.mass;
+    f.impulsive_delta_v = active.impulsive_delta_v;
     if (all || reads.masses) {
       f.weight = x.mass * T(kStandardGravity);
       f.propellant_mass = x.mass - active.stage.structure_mass;

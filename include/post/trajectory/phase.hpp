@@ -16,6 +16,7 @@
 #include "post/fwd.hpp"
 #include "post/vehicle/acceleration_steering.hpp"
 #include "post/vehicle/aeroheating.hpp"
+#include "post/vehicle/impulsive_burn.hpp"
 #include "post/vehicle/model_set.hpp"
 #include "post/vehicle/stage.hpp"
 
@@ -87,7 +88,10 @@ struct PhaseInput {
   /// The engines (indices into the stage's) whose flow `propellant_consumed` integrates (seed
   /// eq. 9); all by default.
   std::optional<std::vector<std::size_t>> propellant_engines;
-  std::optional<T> propellant_consumed;        ///< W_PC^i at the start event, kg; else carried
+  std::optional<T> propellant_consumed;  ///< W_PC^i at the start event, kg; else carried
+  /// An instantaneous velocity change at the start event, after the stage, engine and jettison
+  /// changes (seed Table 9); its propellant counts in `propellant_consumed`.
+  std::optional<ImpulsiveBurn<T>> impulse;
   std::optional<GroundConstraint> constraint;  ///< holddown or horizontal takeoff
   /// RK4 (the default), adaptive, Adams, Encke, Laplace
   std::optional<typename Models::integrator> integrator;

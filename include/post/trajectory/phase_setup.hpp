@@ -113,8 +113,8 @@ T counted_fraction(const PhaseData<T, Models>& active) {
   return share / total;
 }
 
-/// The stage, engines, heating, jettison and propellant accounting of `input` (seed eqs. 5-10),
-/// with `consumed` the propellant consumed before the event (kg).
+/// The stage, engines, heating, jettison, impulsive burn and propellant accounting of `input`
+/// (seed eqs. 5-10 and Table 9), with `consumed` the propellant consumed before the event (kg).
 template <Scalar T, class Models, class State>
 void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& active, State& x, bool first,
                    const T& consumed) {
@@ -186,10 +186,16 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
             << " kg: the vehicle would have no mass when its propellant is gone";
     throw InputError(problem.str(), "give the stage a structure mass > 0 kg (the mass without propellant)");
   }
+  T burned{};
+  if (input.impulse) {
+    const ImpulseRecord<T> impulse = apply_impulse(*input.impulse, x, T(x.mass - active.stage.structure_mass));
+    active.impulsive_delta_v += impulse.delta_v;
+    burned = impulse.propellant;
+  }
   set_engines(active);
   if (!(x.mass > active.stage.structure_mass)) cut_engines(active);
   if (input.propellant_engines) active.propellant_engines = *input.propellant_engines;
-  active.consumed_at_event = input.propellant_consumed ? *input.propellant_consumed : consumed;
+  active.consumed_at_event = input.propellant_consumed ? *input.propellant_consumed : consumed + burned;
   if (!isfinite(active.consumed_at_event))
     throw InputError("the initial propellant consumed is not finite", "give it in kg");
   active.mass_at_event = x.mass;

@@ -49,7 +49,8 @@ struct VariablesBeforeAttitude {
                            (T, heat_rate),                      // W/m^2, of the phase's aeroheating model
                            (T, heat_load),                      // J/m^2, integral of the heat rate
                            (T, heating_indicator),              // J/m^2, integral of q V_A (seed's Q_I)
-                           (T, tps_mass));                      // kg, of the thermal-protection panels
+                           (T, tps_mass),                       // kg, of the thermal-protection panels
+                           (T, impulsive_delta_v));             // m/s, the sum of the impulsive burns so far
 };
 
 /// \brief The flight quantities that follow from the attitude: the aerodynamic angles, the
@@ -143,7 +144,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 77> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 78> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -173,6 +174,7 @@ inline constexpr std::array<FlightVariableInfo<T>, 77> kFlightVariableInfo{{
     {"heat_load", "", Dimension::heat_load, &FlightVariables<T>::heat_load},
     {"heating_indicator", "", Dimension::heat_load, &FlightVariables<T>::heating_indicator},
     {"tps_mass", "", Dimension::mass, &FlightVariables<T>::tps_mass},
+    {"impulsive_delta_v", "", Dimension::speed, &FlightVariables<T>::impulsive_delta_v},
     {"angle_of_attack", "ALPHA", Dimension::angle, &FlightVariables<T>::angle_of_attack, false},
     {"sideslip_angle", "BETA", Dimension::angle, &FlightVariables<T>::sideslip_angle, false},
     {"bank_angle", "BNKANG", Dimension::angle, &FlightVariables<T>::bank_angle, false},
