@@ -113,9 +113,13 @@ struct Control {
 };
 
 /// \brief Where a dependent variable or the objective is read: the plus side of the start event
-/// of phase `phase` (by name), or, with `phase` empty, the end of the trajectory.
+/// of phase `phase` (by name); or of occurrence `occurrence` (0 the first) of the interrupt
+/// named `event` (a secondary or roving event; a repeating one occurs many times); or, with
+/// both empty, the end of the trajectory.
 struct EventPoint {
   std::string phase;
+  std::string event;
+  std::size_t occurrence = 0;
 };
 
 /// \brief A dependent variable: a dictionary variable at an event, its relation, value and
@@ -265,23 +269,41 @@ class TrajectoryProblem {
   }
 
  private:
-  /// A dictionary variable at an event: the field and the phase whose start it is (or none: the end).
+  /// A dictionary variable at an event: the field, and the phase whose start it is or the
+  /// interrupt (none of them: the end).
   struct Reader {
     FlightVariable<double> field;
     std::optional<std::size_t> phase;
+    EventPoint at;
   };
 
   /// (The samples compute the orbit variables when one is read.)
   Reader reader(const std::string& variable, const EventPoint& at) {
     const FlightVariableInfo<double>& info = find_flight_variable(variable);
     options_.orbit_variables = options_.orbit_variables || info.orbit;
-    return {info.field, at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable))};
+    if (!at.phase.empty() && !at.event.empty()) {
+      throw InputError(variable + " is read at phase '" + at.phase + "' and at event '" + at.event + "'",
+                       "give EventPoint a phase or an event, not both");
+    }
+    if (!at.event.empty()) require_interrupt(at.event, variable);
+    return {info.field, at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable)),
+            at};
   }
 
   double value(const Result& result, const Reader& r, const std::string& what) const {
     if (!result.termination.empty()) {
       throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
                         "bring the controls back into a range where the trajectory flies to its end");
+    }
+    if (!r.at.event.empty()) {
+      std::size_t seen = 0;
+      for (const auto& event : result.events) {
+        if (event.source.interrupt && event.name == r.at.event && seen++ == r.at.occurrence)
+          return event.after.variables.*r.field;
+      }
+      throw DomainError("the event '" + r.at.event + "' occurred " + std::to_string(seen) + " times, so " + what +
+                            " (at its occurrence " + std::to_string(r.at.occurrence) + ") is not reached",
+                        "check the event's criterion and values, or read an occurrence that happens");
     }
     if (!r.phase) return result.final.variables.*r.field;
     if (*r.phase >= result.phase_starts.size()) {
@@ -292,7 +314,18 @@ class TrajectoryProblem {
     return result.phase_starts[*r.phase].variables.*r.field;
   }
 
-  static std::string describe(const EventPoint& at) { return at.phase.empty() ? " at the end" : " at " + at.phase; }
+  static std::string describe(const EventPoint& at) {
+    if (!at.event.empty()) return " at " + at.event + " (" + std::to_string(at.occurrence) + ")";
+    return at.phase.empty() ? " at the end" : " at " + at.phase;
+  }
+
+  void require_interrupt(const std::string& name, const std::string& what) const {
+    for (const Phase& phase : phases_)
+      for (const auto& event : phase.interrupts)
+        if (event.name == name) return;
+    throw InputError("there is no interrupt event named '" + name + "' (used by " + what + ")",
+                     "name one of the phases' interrupts");
+  }
 
   std::size_t phase_index(const std::string& name, const std::string& what) const {
     for (std::size_t k = 0; k < phases_.size(); ++k)
