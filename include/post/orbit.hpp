@@ -6,3 +6,4 @@
 #include "post/orbit/anomalies.hpp"
 #include "post/orbit/conic_elements.hpp"
 #include "post/orbit/conic_state.hpp"
+#include "post/orbit/impact.hpp"

@@ -22,13 +22,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kMu = 3.986004418e14;
 constexpr double kRadius = 6.378137e6;
+/// A sphere of radius kRadius and gravitational parameter kMu that does not turn.
+const post::Planet<double> kSphere{"sphere", kRadius, kRadius, kMu, 0.0, 0.0, 0.0, 0.0};
 
 /// The orbit variables of the conic of `elements` on a sphere of radius kRadius.
 post::FlightVariables<> of(const post::ConicElements<double>& elements,
                            const post::Ellipsoid<>& surface = {kRadius, kRadius}) {
   const auto state = post::conic_state(elements, kMu);
   post::FlightVariables<> f;
-  post::orbit_variables(state.position, state.velocity, state.velocity, kMu, surface, f);
+  post::orbit_variables(kSphere, surface, 0.0, state.position, state.velocity, state.velocity, f);
   return f;
 }
 
@@ -125,7 +127,7 @@ TEST_CASE("open conics and rectilinear paths: what is infinite, what is undefine
   // Straight up: the energy and the radius are known, the plane is not.
   post::FlightVariables<> up;
   const post::Vector3<post::Eci> r(7.0e6, 0.0, 0.0), v(3000.0, 0.0, 0.0);
-  post::orbit_variables(r, v, v, kMu, post::Ellipsoid<>(kRadius, kRadius), up);
+  post::orbit_variables(kSphere, post::Ellipsoid<>(kRadius, kRadius), 0.0, r, v, v, up);
   CHECK(relative_error(up.orbital_energy, 4.5e6 - kMu / 7.0e6) < 1e-15);
   CHECK(std::isnan(up.inclination));
   CHECK(std::isnan(up.true_anomaly));
@@ -184,4 +186,35 @@ TEST_CASE("the samples compute the orbit variables where a criterion, a target o
       .targets = {{.variable = "HAPO", .value = 4.0e5}}};
   const post::TrajectoryProblem problem(sim, coast, search);
   CHECK(problem.evaluate(problem.initial()).evaluation.dependent[0] == apoapsis);
+}
+
+TEST_CASE("the vacuum impact point agrees with a ballistic coast to the ground over the turning oblate Earth") {
+  // A point mass in vacuum over WGS-84's ellipsoid and rotation: the two-body conic is exact,
+  // so Laplace's method flies the path the prediction assumes.
+  const post::Planet<double> earth = post::planets::wgs84();
+  post::LaunchSite<> site{0.6, -1.2, 2.0e4, 0.0, 3500.0, 0.5, 1.0};
+  const post::test::PointMassVacuumSimulator sim(earth, post::NoAtmosphere<>(), site,
+                                                 post::PointMassGravity<>{earth.gravitational_parameter});
+  post::SimulationOptions options;
+  options.orbit_variables = true;
+  options.min_altitude = -1.0e3;
+  const auto result = sim.run({{.name = "ballistic",
+                                .stage = satellite(),
+                                .integrator = post::LaplaceIntegration{30.0},
+                                .end = {"altitude", 0.0}}},
+                              options);
+  const auto& start = result.samples.front().variables;
+  const auto& ground = result.final.variables;
+  REQUIRE(ground.time > 200.0);
+  // The event finds the altitude to 1e-8 m, falling at ~1 km/s: 1e-11 s.
+  CHECK(std::abs(ground.time - start.time_to_impact) < 1e-7);
+  const auto geodetic = post::Ellipsoid<>(earth.equatorial_radius, earth.polar_radius)
+                            .geodetic(post::ecr_from_eci(earth, ground.time) * result.final.state.position);
+  CHECK(std::abs(geodetic.latitude - start.impact_latitude) < 1e-10);
+  CHECK(std::abs(ground.longitude - start.impact_longitude) < 1e-10);
+  CHECK(relative_error(ground.inertial_speed, start.impact_speed) < 1e-11);
+  // Along the way the prediction stays put, and at the ground the time to it is zero.
+  const auto& midway = result.samples[result.samples.size() / 2].variables;
+  CHECK(std::abs(midway.time + midway.time_to_impact - ground.time) < 1e-7);
+  CHECK(std::abs(midway.impact_longitude - start.impact_longitude) < 1e-10);
 }

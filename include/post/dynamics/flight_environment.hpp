@@ -147,7 +147,7 @@ class FlightEnvironment {
       f.altitude_rate = dot(r, v) / r.norm();
     }
     if (reads.orbit || (all && active.records_orbit)) {
-      orbit_variables(r, v, v_relative, planet_.gravitational_parameter, ellipsoid_, f);
+      orbit_variables(planet_, ellipsoid_, t, r, v, v_relative, f);
       f.greenwich_hour_angle = detail::turn_angle(hour_angle_at_zero() + planet_.rotation_rate * t);
       f.right_ascension_of_node = detail::turn_angle(f.longitude_of_node + hour_angle_at_zero());
     } else if (all || active.guidance_mode != 0) {

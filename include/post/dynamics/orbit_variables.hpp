@@ -6,13 +6,17 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "post/core/frames.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
 #include "post/dynamics/attitude_frames.hpp"
 #include "post/orbit/conic_elements.hpp"
+#include "post/orbit/impact.hpp"
 #include "post/planet/ellipsoid.hpp"
+#include "post/planet/planet.hpp"
+#include "post/planet/planet_frames.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
@@ -45,17 +49,21 @@ void clear_orbit_variables(FlightVariables<T>& f) {
 }
 
 /// \brief Fills the `OrbitVariables` of `f` but the two of the epoch (`greenwich_hour_angle`,
-/// `right_ascension_of_node`: FlightEnvironment) at the inertial position `r` (m) and velocity `v`
-/// (m/s), with `v_relative` the Earth-relative velocity (ECI components), about a body of
-/// gravitational parameter `mu` (m^3/s^2) whose surface is `ellipsoid`. The apsis altitudes are
-/// above the surface at the apse's geocentric latitude, sin(phi_p) = sin(i) sin(omega) and
-/// phi_a = -phi_p. A rectilinear path (r parallel to v) has no plane: what depends on it is NaN.
+/// `right_ascension_of_node`: FlightEnvironment) at time `t` (s), the inertial position `r` (m)
+/// and velocity `v` (m/s), with `v_relative` the Earth-relative velocity (ECI components), about
+/// `planet` (its gravitational parameter and rotation) whose surface is `ellipsoid`. The apsis
+/// altitudes are above the surface at the apse's geocentric latitude, sin(phi_p) = sin(i)
+/// sin(omega) and phi_a = -phi_p; the impact is the conic's next descent through the surface
+/// (`vacuum_impact`), its longitude where the planet has turned to by then. A rectilinear path
+/// (r parallel to v) has no plane: what depends on it is NaN.
 template <Scalar T>
-void orbit_variables(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v, const Vector3<Eci, T>& v_relative, const T& mu,
-                     const Ellipsoid<T>& ellipsoid, FlightVariables<T>& f) {
+void orbit_variables(const Planet<T>& planet, const Ellipsoid<T>& ellipsoid, const T& t, const Vector3<Eci, T>& r,
+                     const Vector3<Eci, T>& v, const Vector3<Eci, T>& v_relative, FlightVariables<T>& f) {
   using std::asin;
+  using std::atan2;
   using std::sin;
   using std::sqrt;
+  const T& mu = planet.gravitational_parameter;
   const T radius = r.norm();
   f.radius = radius;
   f.geodetic_latitude = ellipsoid.geodetic(r).latitude;
@@ -103,6 +111,16 @@ void orbit_variables(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v, const V
   // The circular velocity at r in the orbit's plane: sqrt(mu / r) (h x r) / |h x r|.
   const Vector3<Eci, T> along = cross(h, r);
   f.speed_to_circularize = (along * (f.circular_speed / along.norm()) - v).norm();
+  if (const std::optional<ConicImpact<T>> impact = vacuum_impact(el, mu, ellipsoid)) {
+    const Vector3<Ecr, T> at = ecr_from_eci(planet, T(t + impact->time)) * impact->position;
+    f.time_to_impact = impact->time;
+    f.impact_latitude = ellipsoid.geodetic_latitude_on_surface(Ellipsoid<T>::geocentric_latitude(at));
+    f.impact_longitude = atan2(at.y(), at.x());
+    f.impact_speed = impact->speed;
+  } else {
+    f.time_to_impact = f.impact_latitude = f.impact_longitude = f.impact_speed =
+        T(std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 }  // namespace post

@@ -82,7 +82,8 @@ struct VariablesAfterAttitude {
 /// orbits; the angles in the inertial frame, whose x axis is the Greenwich meridian at t = 0).
 /// Computed at the samples and where a phase reads them (dynamics/orbit_variables.hpp). On an
 /// open conic the apoapsis radius and altitude, the period and the time to apoapsis are infinite
-/// and the apoapsis speed is NaN; on a rectilinear path (no plane) the plane's angles are NaN.
+/// and the apoapsis speed is NaN; on a rectilinear path (no plane) the plane's angles are NaN; a
+/// conic that does not descend through the surface ahead has NaN impact variables.
 template <Scalar T>
 struct OrbitVariables {
   BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),    // m, from the planet's centre
@@ -114,6 +115,10 @@ struct OrbitVariables {
                            (T, periapsis_speed),           // m/s
                            (T, apoapsis_speed),            // m/s
                            (T, speed_to_circularize),      // m/s, |circular velocity - velocity|
+                           (T, time_to_impact),            // s, to the vacuum impact on the surface (orbit/impact.hpp)
+                           (T, impact_latitude),           // rad, geodetic, of the vacuum impact
+                           (T, impact_longitude),          // rad, planet-fixed, at the impact's time
+                           (T, impact_speed),              // m/s, inertial, at the vacuum impact
                            (T, greenwich_hour_angle),      // rad, from the vernal equinox (the epoch's, turning)
                            (T, right_ascension_of_node));  // rad, of the ascending node from the vernal equinox
 };
@@ -144,7 +149,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 78> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 82> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -222,6 +227,10 @@ inline constexpr std::array<FlightVariableInfo<T>, 78> kFlightVariableInfo{{
     {"periapsis_speed", "", Dimension::speed, &FlightVariables<T>::periapsis_speed, true, true},
     {"apoapsis_speed", "", Dimension::speed, &FlightVariables<T>::apoapsis_speed, true, true},
     {"speed_to_circularize", "", Dimension::speed, &FlightVariables<T>::speed_to_circularize, true, true},
+    {"time_to_impact", "", Dimension::time, &FlightVariables<T>::time_to_impact, true, true},
+    {"impact_latitude", "", Dimension::angle, &FlightVariables<T>::impact_latitude, true, true},
+    {"impact_longitude", "", Dimension::angle, &FlightVariables<T>::impact_longitude, true, true},
+    {"impact_speed", "", Dimension::speed, &FlightVariables<T>::impact_speed, true, true},
     {"greenwich_hour_angle", "", Dimension::angle, &FlightVariables<T>::greenwich_hour_angle, true, true},
     {"right_ascension_of_node", "", Dimension::angle, &FlightVariables<T>::right_ascension_of_node, true, true},
 }};
