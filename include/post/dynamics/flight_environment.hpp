@@ -117,8 +117,8 @@ class FlightEnvironment {
       f.time_reference_3 = active.time_reference(2, t);
     }
     f.mass = x.mass;
-    f.impulsive_delta_v = active.impulsive_delta_v;
     if (all || reads.masses) {
+      f.impulsive_delta_v = active.impulsive_delta_v;
       f.weight = x.mass * T(kStandardGravity);
       f.propellant_mass = x.mass - active.stage.structure_mass;
       f.propellant_consumed = active.consumed_at_event + (active.mass_at_event - x.mass) * active.consumed_fraction;

@@ -44,8 +44,13 @@ T azimuth(const Vector3<Eci, T>& r, const Vector3<Eci, T>& velocity) {
 /// \brief Sets the `OrbitVariables` of `f` to NaN: not computed.
 template <Scalar T>
 void clear_orbit_variables(FlightVariables<T>& f) {
-  for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>)
-    if (info.orbit) f.*info.field = T(std::numeric_limits<double>::quiet_NaN());
+  static const OrbitVariables<T> not_computed = [] {
+    FlightVariables<T> all{};
+    for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>)
+      if (info.orbit) all.*info.field = T(std::numeric_limits<double>::quiet_NaN());
+    return static_cast<const OrbitVariables<T>&>(all);
+  }();
+  static_cast<OrbitVariables<T>&>(f) = not_computed;
 }
 
 /// \brief Fills the `OrbitVariables` of `f` but the two of the epoch (`greenwich_hour_angle`,

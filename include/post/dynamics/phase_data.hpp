@@ -31,7 +31,7 @@ namespace post {
 struct DictionaryReads {
   bool angles = false;           ///< latitude, longitude, ranges, flight-path angles, altitude rate
   bool time_references = false;  ///< TIMRF1-3
-  bool masses = false;           ///< weight, propellant mass, propellant consumed
+  bool masses = false;           ///< weight, propellant mass, propellant consumed, impulsive delta-v
   bool inertial_speed = false;
   bool heat_totals = false;  ///< heat load, heating indicator, TPS mass
   bool orbit = false;        ///< the `OrbitVariables`: conic, radius, geodetic latitude, azimuths
@@ -110,7 +110,9 @@ void add_read(DictionaryReads& reads, FlightVariable<T> field) {
   if (field == &V::time_reference_1 || field == &V::time_reference_2 || field == &V::time_reference_3) {
     reads.time_references = true;
   }
-  if (field == &V::weight || field == &V::propellant_mass || field == &V::propellant_consumed) reads.masses = true;
+  if (field == &V::weight || field == &V::propellant_mass || field == &V::propellant_consumed ||
+      field == &V::impulsive_delta_v)
+    reads.masses = true;
   if (field == &V::inertial_speed) reads.inertial_speed = true;
   if (field == &V::heat_load || field == &V::heating_indicator || field == &V::tps_mass) reads.heat_totals = true;
   for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>)
