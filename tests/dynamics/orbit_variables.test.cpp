@@ -159,6 +159,17 @@ TEST_CASE("equatorial crossings of an inclined orbit come half a period apart (a
   CHECK(std::abs(result.events[2].before.variables.time - result.events[1].before.variables.time - period / 2) < 1e-3);
 }
 
+TEST_CASE("a repeating event's next value met within the step after the last is not lost") {
+  // Descending through the equator: latitude 0, then -1e-4 rad a tenth of a second later.
+  const auto sim = orbiting({0.2, 0.0, 4.0e5, 0.0, circular_speed(4.0e5), 0.0, 0.6});
+  post::PhaseInput<> coast{.name = "coast", .stage = satellite(), .step = 10.0, .end = {"time", 3000.0}};
+  coast.interrupts.push_back({.name = "south", .variable = "geocentric_latitude", .values = {0.0, -1e-4}});
+  const auto result = sim.run({coast});
+  REQUIRE(result.events.size() == 2);
+  CHECK(std::abs(result.events[1].before.variables.geocentric_latitude + 1e-4) < 1e-8);
+  CHECK(result.events[1].before.variables.time - result.events[0].before.variables.time < 1.0);
+}
+
 TEST_CASE("an angle criterion is met on any turn: a longitude across the date line") {
   // East along the equator from longitude 0 to -2.5 rad: through pi, where the longitude wraps,
   // and past 0.64 rad, where its distance from -2.5 wraps (which is no crossing).

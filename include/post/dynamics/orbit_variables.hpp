@@ -96,8 +96,7 @@ void orbit_variables(const Planet<T>& planet, const Ellipsoid<T>& ellipsoid, con
   f.longitude_of_node = el.ascending_node;
   f.argument_of_periapsis = el.argument_of_periapsis;
   f.true_anomaly = el.true_anomaly;
-  f.argument_of_latitude =
-      std::fmod(el.argument_of_periapsis + el.true_anomaly + T(2.0 * std::numbers::pi), T(2.0 * std::numbers::pi));
+  f.argument_of_latitude = detail::turn_angle(el.argument_of_periapsis + el.true_anomaly);
   f.eccentric_anomaly = el.eccentric_anomaly();
   f.mean_anomaly = el.mean_anomaly();
   f.semi_latus_rectum = el.semi_latus_rectum;

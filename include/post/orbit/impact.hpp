@@ -48,7 +48,8 @@ std::optional<ConicImpact<T>> vacuum_impact(const ConicElements<T>& el, const T&
     return ellipsoid.surface_radius(asin(sin(el.inclination) * sin(el.argument_of_periapsis + nu))) + altitude;
   };
   const auto descending = [&](const T& radius) -> std::optional<T> {
-    // r = p / (1 + e cos nu): cos nu = (p / r - 1) / e, on the branch after the apoapsis.
+    // r = p / (1 + e cos nu): cos nu = (p / r - 1) / e, on the descending branch (after the
+    // apoapsis of an ellipse, before the periapsis of an open conic).
     if (!(e > T(0))) return std::nullopt;
     const T c = (p / radius - T(1)) / e;
     if (!(abs(c) <= T(1))) return std::nullopt;

@@ -26,8 +26,8 @@ namespace post {
 namespace detail {
 
 /// Fixed (non-adaptive) steps to the next event: `nominal()` gives each step, shortened to land
-/// on criteria in time and on the time limit, and `advance(t, x, h)` takes it; a step that brackets another criterion
-/// is retaken to the event time the secant iteration finds.
+/// on criteria in time and on the time limit, and `advance(t, x, h)` takes it; a step that
+/// brackets another criterion is retaken to the event time the secant iteration finds.
 template <class Leg, class Nominal, class Advance>
 LegEnd fly_steps(Leg& leg, const Nominal& nominal, const Advance& advance) {
   using T = typename Leg::T;

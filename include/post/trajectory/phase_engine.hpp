@@ -456,8 +456,8 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     run.criteria.clear();
     run.criteria.push_back({criterion.field, end.value, g, angle});
     for (const ArmedEvent& a : run.armed)
-      run.criteria.push_back(
-          {a.criterion->field, value(phases, a), a.distance, is_angle(*a.criterion), a.occurred_at == run.t});
+      run.criteria.push_back({a.criterion->field, value(phases, a), a.distance, is_angle(*a.criterion),
+                              a.occurred_at == run.t && abs(a.distance) <= T(options.event_tolerance)});
     const std::size_t depletion = run.criteria.size();
     if (detail::burns(run.active))
       run.criteria.push_back({&FlightVariables<T>::propellant_mass, T(0), now.propellant_mass});
