@@ -23,16 +23,17 @@ struct SimulationOptions {
   double max_altitude = std::numeric_limits<double>::infinity();
   std::size_t max_steps = 10'000'000;  ///< per phase; more is an error
   /// The samples a run stores (one per step, or per `sample_interval`, and two per event), a
-  /// bound on its memory (a 3DOF sample is 440 bytes: about 0.44 GB by default); more is an error
+  /// bound on its memory (a 3DOF sample is 728 bytes: about 0.73 GB by default); more is an error
   /// that names the step.
   std::size_t max_samples = 1'000'000;
   /// s: 0 stores a sample after every step; a positive interval stores a step's sample only when
   /// it is at least this long after the last one stored (the samples at events, a phase's end
   /// among them, are always stored), so a run of many short steps keeps a bounded record.
   double sample_interval = 0.0;
-  /// Compute the `OrbitVariables` (the conic, radius, geodetic latitude, azimuths: about 0.6 us
-  /// a sample) at every sample; without it they are NaN in the samples of a run none of whose
-  /// event criteria or targets reads one, and computed where a model reads them.
+  /// Compute the `OrbitVariables` (the conic, radius, geodetic latitude, azimuths, impact point:
+  /// 1-2 us a sample over an oblate planet) at every sample; without it they are NaN in the
+  /// samples of a run none of whose event criteria or targets reads one, and computed where a
+  /// model reads them.
   bool orbit_variables = false;
 
   /// \brief Throws `InputError` naming the field and its value for a time limit or tolerance that
