@@ -1,10 +1,12 @@
 # What the examples, their tests and the benchmarks share, compiled once (compiled_once.hpp): the
 # cases' simulators; the searches over them and their least-squares kernels; the SSTO entry's study.
-add_library(post_example_simulators STATIC compiled_once/ascent_simulator.cpp compiled_once/entry_simulator.cpp)
+add_library(post_example_simulators STATIC compiled_once/ascent_simulator.cpp compiled_once/entry_simulator.cpp
+  compiled_once/orbit_simulator.cpp)
 target_link_libraries(post_example_simulators PUBLIC post::post PRIVATE post_project_options)
 add_library(post_example_parts STATIC
   compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp
-  compiled_once/ascent_optimization.cpp compiled_once/entry_optimization.cpp compiled_once/entry_targeting.cpp
+  compiled_once/ascent_optimization.cpp compiled_once/entry_optimization.cpp compiled_once/orbit_optimization.cpp
+  compiled_once/entry_targeting.cpp
   ssto_entry_study.cpp)
 target_link_libraries(post_example_parts PUBLIC post_example_simulators PRIVATE post_project_options)
 
@@ -14,7 +16,7 @@ endif()
 
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
-    ssto_entry orbital_elements)
+    ssto_entry orbital_elements transtage_transfer)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
@@ -47,6 +49,14 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_ascent_optimization_files
     COMMAND ascent_optimization --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_optimization_output --threads 2)
   set_tests_properties(example_ascent_optimization_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*profile.csv")
+  # Example 3: both variants converge; the loss of the finite burns is positive and below 100 lb.
+  add_test(NAME example_transtage_transfer_json COMMAND transtage_transfer --json)
+  set_tests_properties(example_transtage_transfer_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "^\\{\"finite\": \\{\"status\": \"converged\".*\"impulsive\": \\{\"status\": \"converged\".*\"finite_burn_loss_lb\": [1-9][0-9]?\\.")
+  add_test(NAME example_transtage_transfer_files
+    COMMAND transtage_transfer --output-dir ${CMAKE_CURRENT_BINARY_DIR}/transtage_transfer_output)
+  set_tests_properties(example_transtage_transfer_files PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote .*impulsive/search.json.*wrote .*profile.csv")
   add_test(NAME example_entry_targeting_json COMMAND entry_targeting --json)
   set_tests_properties(example_entry_targeting_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"converged\"")
   add_test(NAME example_cruise_point_performance_json COMMAND cruise_point_performance --json)

@@ -1,13 +1,14 @@
 #pragma once
 // What the examples, their tests and the benchmarks compile once, in examples/compiled_once/,
 // rather than in every file that uses it (docs/architecture.md, "Compiling the heavy parts
-// once"): the cases' two simulators, the searches over them and the searches' least-squares
+// once"): the cases' simulators, the searches over them and the searches' least-squares
 // kernels. The case headers include this file, so that no file which includes them compiles these
 // again.
 
 #include <post/optimize/least_squares.hpp>
 #include <post/optimize/search.hpp>
 #include <post/optimize/trajectory_problem.hpp>
+#include <post/planet/no_atmosphere.hpp>
 #include <post/planet/point_mass_gravity.hpp>
 #include <post/planet/post_standard_1962.hpp>
 #include <post/planet/us_standard_1962.hpp>
@@ -20,8 +21,18 @@ using AscentSimulator = post::Simulator<post::PostStandard1962<>, post::PointMas
 /// The entries' and the cruise's simulator: the U.S. Standard Atmosphere 1962 over the zonal field.
 using EntrySimulator = post::Simulator<post::UsStandard1962<>>;
 
+/// The orbital transfers' models: rocket engines, no aerodynamics or heating, polynomial and
+/// piecewise-linear steering, RK4 and Adams (a model set compiles only what it lists).
+using OrbitModels = post::ModelSet<post::Engines<post::RocketEngine>, post::Aerodynamics<>,
+                                   post::Steering<post::SteeringPolynomial, post::SteeringToEvent>, post::HeatRates<>,
+                                   post::Integrators<post::FixedStepRk4, post::AdamsIntegration>>;
+/// The orbital transfers' simulator: vacuum over the zonal field.
+using OrbitSimulator =
+    post::Simulator<post::NoAtmosphere<>, post::ZonalGravity<>, post::NoWind<>, post::NoGuidance, OrbitModels>;
+
 using AscentProblem = post::TrajectoryProblem<AscentSimulator>;
 using EntryProblem = post::TrajectoryProblem<EntrySimulator>;
+using OrbitProblem = post::TrajectoryProblem<OrbitSimulator>;
 /// Where a search reports each iteration, if anywhere.
 using Progress = void (*)(const post::IterationRecord&);
 
@@ -29,6 +40,8 @@ using Progress = void (*)(const post::IterationRecord&);
 post::SearchResult optimize(const AscentProblem& problem, const post::SearchOptions& settings, Progress progress);
 /// The projected gradient method from the problem's initial controls (compiled_once/entry_optimization.cpp).
 post::SearchResult optimize(const EntryProblem& problem, const post::SearchOptions& settings, Progress progress);
+/// The projected gradient method from the problem's initial controls (compiled_once/orbit_optimization.cpp).
+post::SearchResult optimize(const OrbitProblem& problem, const post::SearchOptions& settings, Progress progress);
 /// Newton-Raphson from the problem's initial controls (compiled_once/entry_targeting.cpp).
 post::SearchResult target(const EntryProblem& problem, const post::SearchOptions& settings, Progress progress);
 
@@ -43,6 +56,7 @@ inline auto reporting_to(Progress progress) {
 
 extern template class post::PhaseEngine<example::AscentSimulator::dynamics_type>;
 extern template class post::PhaseEngine<example::EntrySimulator::dynamics_type>;
+extern template class post::PhaseEngine<example::OrbitSimulator::dynamics_type>;
 extern template post::DynamicVector<> post::minimum_norm_solution(const post::DynamicMatrix<>&,
                                                                   const post::DynamicVector<>&, const double&);
 extern template post::DynamicMatrix<> post::null_space_projector(const post::DynamicMatrix<>&);

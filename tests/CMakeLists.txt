@@ -96,7 +96,8 @@ endforeach()
 if(POST_BUILD_EXAMPLES)
   add_executable(compare_output regression/compare_output.cpp)
   target_link_libraries(compare_output PRIVATE post_project_options)
-  foreach(case sample_ascent ascent_optimization entry_targeting cruise_point_performance ssto_entry)
+  foreach(case sample_ascent ascent_optimization entry_targeting cruise_point_performance ssto_entry
+      transtage_transfer)
     add_test(NAME regression_${case}
       COMMAND compare_output ${CMAKE_CURRENT_SOURCE_DIR}/data/regression/${case}.json $<TARGET_FILE:${case}> --json)
   endforeach()

@@ -1,6 +1,7 @@
 // Aerodynamic and inertial aerodynamic attitude angles: the commanded bank, sideslip and angle
 // of attack are what the dictionary measures from the velocity relative to the air, and with all
-// three zero the thrust stays along the inertial velocity.
+// three zero the thrust stays along the inertial velocity; and the relative Euler angles whose yaw
+// is measured from the inertial velocity's azimuth.
 
 #include <post/planet/no_atmosphere.hpp>
 #include <post/planet/point_mass_gravity.hpp>
@@ -8,6 +9,7 @@
 #include <post/trajectory.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include <doctest/doctest.h>
 
@@ -89,4 +91,31 @@ TEST_CASE("aerodynamic angles on the pad, where the air-relative velocity is zer
   on_pad.attitude = post::AttitudeAngles::aerodynamic;
   CHECK_THROWS_WITH_AS(sim.run({on_pad}), doctest::Contains("zero or vertical"), post::DomainError);
   CHECK_THROWS_WITH_AS(sim.run({on_pad}), doctest::Contains("phase tipped"), post::DomainError);
+}
+
+TEST_CASE("relative Euler angles with the inertial velocity's yaw reference turn from its azimuth") {
+  using V = post::Vector3<post::Eci>;
+  // At latitude 0, longitude 0 (x axis), moving north-east and slightly up.
+  const V r(7.0e6, 0.0, 0.0), v(100.0, 5000.0, 5000.0);
+  const post::Rotation<post::Launch, post::Eci> unused = post::Rotation<post::Launch, post::Eci>::identity();
+  const auto body_x = [&](double yaw, double pitch) {
+    const auto C =
+        post::steered_attitude(post::AttitudeAngles::relative_euler_velocity_yaw, 0.0, yaw, pitch, unused, r, v, v);
+    return C.inverse_times(post::Vector3<post::Body>(1.0, 0.0, 0.0));
+  };
+  const double s = std::sqrt(0.5);
+  // Zero angles: along the velocity's horizontal part (north-east), not along north.
+  const V along = body_x(0.0, 0.0);
+  CHECK(along.x() == doctest::Approx(0.0).epsilon(1e-15));
+  CHECK(along.y() == doctest::Approx(s).epsilon(1e-15));
+  CHECK(along.z() == doctest::Approx(s).epsilon(1e-15));
+  // A yaw of 45 deg turns clockwise seen from above, to east (+y); 90 deg pitch points up (+x).
+  const V east = body_x(std::numbers::pi / 4.0, 0.0);
+  CHECK(east.y() == doctest::Approx(1.0).epsilon(1e-15));
+  CHECK(std::abs(east.z()) < 1e-15);
+  CHECK(body_x(0.3, std::numbers::pi / 2.0).x() == doctest::Approx(1.0).epsilon(1e-15));
+  // A vertical velocity gives no azimuth.
+  CHECK_THROWS_AS(post::steered_attitude(post::AttitudeAngles::relative_euler_velocity_yaw, 0.0, 0.0, 0.0, unused, r,
+                                         V(3.0, 0.0, 0.0), V(3.0, 0.0, 0.0)),
+                  post::DomainError);
 }

@@ -18,6 +18,10 @@ namespace post {
 enum class AttitudeAngles {
   inertial_euler,  ///< from the inertial launch frame: C_body_launch = R2(pitch) R3(yaw) R1(roll)
   relative_euler,  ///< from the geographic (north-east-down) frame: C_body_G = R1(roll) R2(pitch) R3(yaw)
+  /// The relative Euler angles with the yaw measured from the azimuth of the inertial velocity
+  /// instead of north (POST's inertial velocity yaw reference, IGUID(13) = 3): zero yaw and
+  /// pitch point along the velocity's horizontal part, so a yaw turns the thrust out of the plane.
+  relative_euler_velocity_yaw,
   /// Bank, sideslip and angle of attack from the velocity relative to the air:
   /// C_body_wind = R2(alpha) R3(-beta) R1(bank), the wind axes with x along the velocity and
   /// z_wind in the vertical plane through it (pointing down) at zero bank.
@@ -27,6 +31,7 @@ enum class AttitudeAngles {
 
 /// \brief `C_body_eci` from the channels' angles (rad) as `angles` says: inertial Euler angles
 /// from the launch frame `C_launch_eci`, relative Euler angles from the geographic axes at `r`,
+/// the same with the yaw from the inertial velocity's azimuth,
 /// or bank, sideslip and angle of attack from the wind axes of the velocity relative to the air
 /// (`v_air`) or of the inertial velocity `v` (all ECI).
 template <Scalar T>
@@ -38,6 +43,15 @@ template <Scalar T>
       return body_from_eci(roll, yaw, pitch, C_launch_eci);
     case AttitudeAngles::relative_euler:
       return rotation_from_euler<YawPitchRoll, Body>(EulerAngles<T>{yaw, pitch, roll}, geographic_from_eci(r));
+    case AttitudeAngles::relative_euler_velocity_yaw: {
+      const auto heading = heading_axes(r, v);
+      if (!heading) {
+        throw DomainError("the inertial velocity is zero or vertical, so it gives no yaw reference",
+                          "measure the yaw from north (AttitudeAngles::relative_euler) until the vehicle moves "
+                          "off the vertical");
+      }
+      return rotation_from_euler<YawPitchRoll, Body>(EulerAngles<T>{yaw, pitch, roll}, *heading);
+    }
     case AttitudeAngles::aerodynamic:
       return body_from_eci(roll, T(-yaw), pitch, wind_from_eci(v_air, r));
     case AttitudeAngles::inertial_aerodynamic:

@@ -25,6 +25,20 @@ Rotation<Geographic, Eci, T> geographic_from_eci(const Vector3<Eci, T>& r) {
   return Rotation<Geographic, Eci, T>::from_axes(north, east, down);
 }
 
+/// \brief `C_geographic_eci` of the geocentric axes at `r` turned about the down axis to the azimuth
+/// of the velocity `v` (ECI): x along v's horizontal part, z down, y = z x x (POST's inertial
+/// velocity yaw reference); none when `v` is zero or vertical, where no azimuth exists.
+template <Scalar T>
+std::optional<Rotation<Geographic, Eci, T>> heading_axes(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v) {
+  using std::sqrt;
+  const Vector3<Eci, T> down = -r.normalized();
+  const Vector3<Eci, T> horizontal = v - down * dot(v, down);
+  const T horizontal2 = horizontal.squared_norm();
+  if (!(horizontal2 > T(1e-24) * v.squared_norm()) || !(horizontal2 > T(0))) return std::nullopt;
+  const Vector3<Eci, T> x = horizontal / sqrt(horizontal2);
+  return Rotation<Geographic, Eci, T>::from_axes(x, cross(down, x), down);
+}
+
 /// \brief `C_wind_eci` of the wind axes of velocity `v` at position `r` (both ECI): x_W = v/|v|,
 /// y_W = (down x x_W) / |down x x_W| (horizontal, to the right), z_W = x_W x y_W; none when `v`
 /// is zero or vertical, where the aerodynamic angles fix no attitude.

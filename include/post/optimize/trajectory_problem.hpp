@@ -93,12 +93,20 @@ struct AerodynamicMultiplier {
   std::size_t term = 0;
 };
 
+/// A value of the impulsive burn at a phase's start (`ImpulsiveBurn`): its speed change (m/s),
+/// propellant (kg) or target speed (m/s), whichever form the burn has, or its pitch or yaw (rad).
+struct Impulse {
+  enum class Value { amount, pitch, yaw };
+  std::string phase;
+  Value value = Value::amount;
+};
+
 }  // namespace control
 
 using ControlHandle =
     std::variant<control::SteeringCoefficient, control::SteeringTarget, control::EndValue, control::LaunchMass,
                  control::StageStructure, control::StagePropellant, control::JettisonMass, control::Start,
-                 control::SteeringTableValue, control::AerodynamicMultiplier>;
+                 control::SteeringTableValue, control::AerodynamicMultiplier, control::Impulse>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
 /// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
@@ -419,6 +427,32 @@ class TrajectoryProblem {
     phase.jettison_mass = value;
   }
 
+  void set(const control::Impulse& h, const std::string& name, double value, Phase& phase) const {
+    if (!phase.impulse) {
+      throw InputError("the control " + name + " sets an impulsive burn, but phase '" + phase.name + "' gives none",
+                       "give the phase an ImpulsiveBurn (PhaseInput::impulse)");
+    }
+    ImpulsiveBurn<double>& burn = *phase.impulse;
+    switch (h.value) {
+      case control::Impulse::Value::pitch:
+        burn.pitch = value;
+        return;
+      case control::Impulse::Value::yaw:
+        burn.yaw = value;
+        return;
+      case control::Impulse::Value::amount:
+        break;
+    }
+    for (std::optional<double>* form : {&burn.delta_v, &burn.propellant, &burn.target_speed}) {
+      if (*form) {
+        *form = value;
+        return;
+      }
+    }
+    throw InputError("the control " + name + " sets the amount of the impulsive burn at phase '" + phase.name +
+                         "', which gives no delta_v, propellant or target_speed",
+                     "give the burn one of the three");
+  }
   void set(const control::AerodynamicMultiplier& h, const std::string& name, double value, Phase& phase) const {
     auto& stage = require_stage(phase, name);
     if (!stage.aerodynamics) {
