@@ -130,11 +130,22 @@ struct EventPoint {
   std::size_t occurrence = 0;
 };
 
+/// \brief Where a path constraint holds: from the start of phase `from` to the end of phase `to`
+/// (names; empty: the run's first phase, its last).
+struct PathSpan {
+  std::string from;
+  std::string to;
+};
+
 /// \brief A dependent variable: a dictionary variable at an event, its relation, value and
-/// tolerance (SI).
+/// tolerance (SI). With `over`, a path (functional) inequality constraint instead: the largest
+/// value the variable takes over the span for `at_most`, the smallest for `at_least` (a maximum
+/// dynamic pressure, a minimum altitude), from the run's samples, each interior extremum refined
+/// by the parabola through it and its neighbours.
 struct Target {
   std::string variable;
   EventPoint at;
+  std::optional<PathSpan> over;
   Relation relation = Relation::equal;
   double value = 0.0;
   double tolerance = 1.0;
@@ -190,9 +201,9 @@ class TrajectoryProblem {
       moves_start_ = moves_start_ || std::holds_alternative<control::Start>(c.handle);
     }
     for (const Target& t : formulation_.targets) {
-      specs_.push_back({t.variable + describe(t.at), t.relation, t.value, t.tolerance});
+      specs_.push_back({t.variable + (t.over ? describe(*t.over) : describe(t.at)), t.relation, t.value, t.tolerance});
       specs_.back().validate();
-      readers_.push_back(reader(t.variable, t.at));
+      readers_.push_back(t.over ? path_reader(t) : reader(t.variable, t.at));
     }
     if (formulation_.objective) {
       if (!(formulation_.objective->weight > 0.0 && std::isfinite(formulation_.objective->weight))) {
@@ -283,7 +294,62 @@ class TrajectoryProblem {
     FlightVariable<double> field;
     std::optional<std::size_t> phase;
     EventPoint at;
+    /// A path constraint's phases (first, last) and whether it takes the maximum.
+    std::optional<std::pair<std::size_t, std::size_t>> span;
+    bool maximum = false;
   };
+
+  /// A path constraint's reader: its span's phases, in order, and its extremum.
+  Reader path_reader(const Target& t) {
+    const std::string what = "the path constraint on " + t.variable;
+    if (t.relation == Relation::equal) {
+      throw InputError(what + " is an equality", "give a path constraint Relation::at_most or at_least");
+    }
+    if (!t.at.phase.empty() || !t.at.event.empty()) {
+      throw InputError(what + " is read at an event and over a span", "give a Target `at` or `over`, not both");
+    }
+    Reader r = reader(t.variable, {});
+    const std::size_t from = t.over->from.empty() ? 0 : phase_index(t.over->from, what);
+    const std::size_t to = t.over->to.empty() ? phases_.size() - 1 : phase_index(t.over->to, what);
+    if (to < from) {
+      throw InputError(what + " spans from phase '" + t.over->from + "' back to the earlier phase '" + t.over->to + "'",
+                       "give the span's phases in flight order");
+    }
+    r.span = {from, to};
+    r.maximum = t.relation == Relation::at_most;
+    return r;
+  }
+
+  /// The extremum of `r`'s variable over its span of `result`: the phases' start samples and
+  /// their steps' samples, an interior extremum refined by the parabola through it and its two
+  /// neighbours when they are spaced in time (seed: functional inequality constraints).
+  double path_extremum(const Result& result, const Reader& r, const std::string& what) const {
+    const auto [from, to] = *r.span;
+    if (to >= result.phase_starts.size()) {
+      throw DomainError("the phase " + phases_[to].name + ", where " + what + " ends, did not start",
+                        "check the phases' end criteria");
+    }
+    const double sense = r.maximum ? 1.0 : -1.0;
+    const auto& samples = result.samples;
+    const std::size_t first = result.phase_sample[from];
+    const std::size_t end = to + 1 < result.phase_sample.size() ? result.phase_sample[to + 1] : samples.size();
+    double best = sense * (result.phase_starts[from].variables.*r.field);
+    for (std::size_t i = first; i < end; ++i) {
+      const double y = sense * (samples[i].variables.*r.field);
+      if (!(y >= best)) continue;
+      best = y;
+      if (i == first || i + 1 >= end) continue;
+      const double t0 = samples[i - 1].variables.time, t1 = samples[i].variables.time;
+      const double t2 = samples[i + 1].variables.time;
+      const double y0 = sense * (samples[i - 1].variables.*r.field), y2 = sense * (samples[i + 1].variables.*r.field);
+      if (!(t0 < t1 && t1 < t2) || !(y >= y0 && y >= y2)) continue;
+      // p(t) = y + b (t - t1) + c/2 (t - t1)^2 through the three points; its vertex y - b^2/(2c).
+      const double h0 = t1 - t0, h1 = t2 - t1, s0 = (y - y0) / h0, s1 = (y2 - y) / h1;
+      const double b = (s0 * h1 + s1 * h0) / (h0 + h1), c = 2.0 * (s1 - s0) / (h0 + h1);
+      if (c < 0.0) best = std::max(best, y - b * b / (2.0 * c));
+    }
+    return sense * best;
+  }
 
   /// (The samples compute the orbit variables when one is read.)
   Reader reader(const std::string& variable, const EventPoint& at) {
@@ -303,6 +369,7 @@ class TrajectoryProblem {
       throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
                         "bring the controls back into a range where the trajectory flies to its end");
     }
+    if (r.span) return path_extremum(result, r, what);
     if (!r.at.event.empty()) {
       std::size_t seen = 0;
       for (const auto& event : result.events) {
@@ -322,6 +389,10 @@ class TrajectoryProblem {
     return result.phase_starts[*r.phase].variables.*r.field;
   }
 
+  static std::string describe(const PathSpan& over) {
+    return " over " + (over.from.empty() ? std::string("the start") : over.from) + " to " +
+           (over.to.empty() ? std::string("the end") : over.to);
+  }
   static std::string describe(const EventPoint& at) {
     if (!at.event.empty()) return " at " + at.event + " (" + std::to_string(at.occurrence) + ")";
     return at.phase.empty() ? " at the end" : " at " + at.phase;
