@@ -221,6 +221,12 @@ post::LaunchSite<> site(Draw& d) {
                                     {0.0, d.value("vy", 0.0, 1.0e4, {kInf}, 0.1), d.value("vz", -1.0e3, 1.0e3, {})}};
     if (d.chance(0.05)) s.elements = post::ConicElements<double>{7.0e6, 0.0, 0.0, 0.0, 0.0, 0.0};  // two ways
   }
+  if (d.chance(0.05)) {
+    // A tracking station, or one below the surface, beyond a pole or not there at all.
+    s.tracking_station = post::TrackingStation<double>{d.value("station_latitude", -1.5, 1.5, {2.0, kNaN}),
+                                                       d.value("station_longitude", -3.0, 3.0, {kInf}),
+                                                       d.value("station_height", 0.0, 3.0e3, {-5.0, kNaN})};
+  }
   return s;
 }
 

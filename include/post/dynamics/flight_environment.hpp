@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <concepts>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -18,6 +19,7 @@
 #include "post/dynamics/launch_site.hpp"
 #include "post/dynamics/orbit_variables.hpp"
 #include "post/dynamics/range_reference.hpp"
+#include "post/dynamics/tracking_station.hpp"
 #include "post/planet/concepts.hpp"
 #include "post/planet/ellipsoid.hpp"
 #include "post/planet/geopotential.hpp"
@@ -150,6 +152,7 @@ class FlightEnvironment {
       orbit_variables(planet_, ellipsoid_, t, r, v, v_relative, f);
       f.greenwich_hour_angle = detail::turn_angle(hour_angle_at_zero() + planet_.rotation_rate * t);
       f.right_ascension_of_node = detail::turn_angle(f.longitude_of_node + hour_angle_at_zero());
+      tracking_variables(t, r, v_relative, f);
     } else if (all || active.guidance_mode != 0) {
       clear_orbit_variables(f);  // user guidance reads the dictionary whole: it finds them NaN
     }
@@ -167,6 +170,22 @@ class FlightEnvironment {
   }
 
  private:
+  /// The dictionary's tracking data from the site's station, or NaN without one.
+  void tracking_variables(const T& t, const Vector3<Eci, T>& r, const Vector3<Eci, T>& v_relative,
+                          FlightVariables<T>& f) const {
+    TrackingData<T> seen{};
+    if (site_.tracking_station) {
+      const Rotation<Ecr, Eci, T> C = ecr_from_eci(planet_, t);
+      seen = track(*site_.tracking_station, ellipsoid_, Vector3<Ecr, T>(C * r), Vector3<Ecr, T>(C * v_relative));
+    } else {
+      seen.elevation = seen.azimuth = seen.range = seen.range_rate = T(std::numeric_limits<double>::quiet_NaN());
+    }
+    f.station_elevation = seen.elevation;
+    f.station_azimuth = seen.azimuth;
+    f.station_range = seen.range;
+    f.station_range_rate = seen.range_rate;
+  }
+
   /// The velocity relative to the air in ECI, `V_A = V_I - Omega_p x r - V_W` (seed eq. 4 and the
   /// equation after it), from the Earth-relative velocity; the wind's north-east-down axes come
   /// from the position (geocentric).

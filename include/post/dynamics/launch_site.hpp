@@ -10,6 +10,7 @@
 #include "post/core/error.hpp"
 #include "post/core/frames.hpp"
 #include "post/core/scalar.hpp"
+#include "post/dynamics/tracking_station.hpp"
 #include "post/fwd.hpp"
 #include "post/orbit/conic_elements.hpp"
 #include "post/orbit/conic_state.hpp"
@@ -49,6 +50,10 @@ struct LaunchSite {
   std::optional<ConicState<Eci, T>> inertial_state;
   /// Or the conic elements of the start about the planet's centre (ECI at `time`).
   std::optional<ConicElements<T>> elements;
+  /// The ground station whose view of the vehicle the dictionary gives (`station_elevation`,
+  /// `station_azimuth`, `station_range`, `station_range_rate`); none: they are NaN. Any number of
+  /// others are seen through `track`.
+  std::optional<TrackingStation<T>> tracking_station;
 
   /// \brief Throws `InputError` naming the field and its value for a value that is not finite,
   /// a latitude beyond the poles or a negative speed.
@@ -84,6 +89,7 @@ struct LaunchSite {
         !(inertial_state->position.components().allFinite() && inertial_state->velocity.components().allFinite())) {
       throw InputError("LaunchSite::inertial_state is not finite", "give a finite position (m) and velocity (m/s)");
     }
+    if (tracking_station) tracking_station->validate();
     return *this;
   }
 };

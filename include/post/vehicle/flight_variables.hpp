@@ -86,41 +86,45 @@ struct VariablesAfterAttitude {
 /// conic that does not descend through the surface ahead has NaN impact variables.
 template <Scalar T>
 struct OrbitVariables {
-  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),    // m, from the planet's centre
-                           (T, geodetic_latitude),         // rad, of the surface normal through the vehicle
-                           (T, inertial_azimuth),          // rad, of the inertial velocity, clockwise from north
-                           (T, relative_azimuth),          // rad, of the Earth-relative velocity
-                           (T, semi_major_axis),           // m, negative on a hyperbola
-                           (T, eccentricity),              // -
-                           (T, inclination),               // rad
-                           (T, longitude_of_node),         // rad, of the ascending node from the inertial x axis
-                           (T, argument_of_periapsis),     // rad
-                           (T, true_anomaly),              // rad
-                           (T, argument_of_latitude),      // rad, from the node to the vehicle (omega + nu)
-                           (T, eccentric_anomaly),         // rad (E; H on a hyperbola, D on a parabola)
-                           (T, mean_anomaly),              // rad
-                           (T, semi_latus_rectum),         // m
-                           (T, apoapsis_radius),           // m
-                           (T, periapsis_radius),          // m
-                           (T, apoapsis_altitude),         // m above the oblate surface under the apoapsis
-                           (T, periapsis_altitude),        // m above the oblate surface under the periapsis
-                           (T, periapsis_latitude),        // rad, geocentric
-                           (T, orbital_energy),            // J/kg, v^2/2 - mu/r
-                           (T, angular_momentum),          // m^2/s
-                           (T, period),                    // s
-                           (T, time_to_periapsis),         // s
-                           (T, time_since_periapsis),      // s
-                           (T, time_to_apoapsis),          // s
-                           (T, circular_speed),            // m/s, sqrt(mu / r)
-                           (T, periapsis_speed),           // m/s
-                           (T, apoapsis_speed),            // m/s
-                           (T, speed_to_circularize),      // m/s, |circular velocity - velocity|
-                           (T, time_to_impact),            // s, to the vacuum impact on the surface (orbit/impact.hpp)
-                           (T, impact_latitude),           // rad, geodetic, of the vacuum impact
-                           (T, impact_longitude),          // rad, planet-fixed, at the impact's time
-                           (T, impact_speed),              // m/s, inertial, at the vacuum impact
-                           (T, greenwich_hour_angle),      // rad, from the vernal equinox (the epoch's, turning)
-                           (T, right_ascension_of_node));  // rad, of the ascending node from the vernal equinox
+  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),   // m, from the planet's centre
+                           (T, geodetic_latitude),        // rad, of the surface normal through the vehicle
+                           (T, inertial_azimuth),         // rad, of the inertial velocity, clockwise from north
+                           (T, relative_azimuth),         // rad, of the Earth-relative velocity
+                           (T, semi_major_axis),          // m, negative on a hyperbola
+                           (T, eccentricity),             // -
+                           (T, inclination),              // rad
+                           (T, longitude_of_node),        // rad, of the ascending node from the inertial x axis
+                           (T, argument_of_periapsis),    // rad
+                           (T, true_anomaly),             // rad
+                           (T, argument_of_latitude),     // rad, from the node to the vehicle (omega + nu)
+                           (T, eccentric_anomaly),        // rad (E; H on a hyperbola, D on a parabola)
+                           (T, mean_anomaly),             // rad
+                           (T, semi_latus_rectum),        // m
+                           (T, apoapsis_radius),          // m
+                           (T, periapsis_radius),         // m
+                           (T, apoapsis_altitude),        // m above the oblate surface under the apoapsis
+                           (T, periapsis_altitude),       // m above the oblate surface under the periapsis
+                           (T, periapsis_latitude),       // rad, geocentric
+                           (T, orbital_energy),           // J/kg, v^2/2 - mu/r
+                           (T, angular_momentum),         // m^2/s
+                           (T, period),                   // s
+                           (T, time_to_periapsis),        // s
+                           (T, time_since_periapsis),     // s
+                           (T, time_to_apoapsis),         // s
+                           (T, circular_speed),           // m/s, sqrt(mu / r)
+                           (T, periapsis_speed),          // m/s
+                           (T, apoapsis_speed),           // m/s
+                           (T, speed_to_circularize),     // m/s, |circular velocity - velocity|
+                           (T, time_to_impact),           // s, to the vacuum impact on the surface (orbit/impact.hpp)
+                           (T, impact_latitude),          // rad, geodetic, of the vacuum impact
+                           (T, impact_longitude),         // rad, planet-fixed, at the impact's time
+                           (T, impact_speed),             // m/s, inertial, at the vacuum impact
+                           (T, greenwich_hour_angle),     // rad, from the vernal equinox (the epoch's, turning)
+                           (T, right_ascension_of_node),  // rad, of the ascending node from the vernal equinox
+                           (T, station_elevation),        // rad, above the tracking station's horizon
+                           (T, station_azimuth),          // rad, from the station, clockwise from north
+                           (T, station_range),            // m, from the station
+                           (T, station_range_rate));      // m/s, from the station, positive receding
 };
 
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
@@ -149,7 +153,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 82> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 86> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -233,6 +237,10 @@ inline constexpr std::array<FlightVariableInfo<T>, 82> kFlightVariableInfo{{
     {"impact_speed", "", Dimension::speed, &FlightVariables<T>::impact_speed, true, true},
     {"greenwich_hour_angle", "", Dimension::angle, &FlightVariables<T>::greenwich_hour_angle, true, true},
     {"right_ascension_of_node", "", Dimension::angle, &FlightVariables<T>::right_ascension_of_node, true, true},
+    {"station_elevation", "", Dimension::angle, &FlightVariables<T>::station_elevation, true, true},
+    {"station_azimuth", "", Dimension::angle, &FlightVariables<T>::station_azimuth, true, true},
+    {"station_range", "", Dimension::length, &FlightVariables<T>::station_range, true, true},
+    {"station_range_rate", "", Dimension::speed, &FlightVariables<T>::station_range_rate, true, true},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.
