@@ -116,6 +116,10 @@ struct VariablesBeforeAttitude;
 template <Scalar T = double>
 struct VariablesAfterAttitude;
 template <Scalar T = double>
+struct ConicVariables;
+template <Scalar T = double>
+struct SkyVariables;
+template <Scalar T = double>
 struct OrbitVariables;
 template <Scalar T = double>
 struct FlightVariables;

@@ -12,9 +12,10 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   namespace hana = boost::hana;
   constexpr auto kBefore = hana::keys(post::VariablesBeforeAttitude<>{});
   constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude<>{});
-  constexpr auto kOrbit = hana::keys(post::OrbitVariables<>{});
+  constexpr auto kConic = hana::keys(post::ConicVariables<>{});
+  constexpr auto kSky = hana::keys(post::SkyVariables<>{});
   static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value +
-                    decltype(hana::size(kOrbit))::value ==
+                    decltype(hana::size(kConic))::value + decltype(hana::size(kSky))::value ==
                 post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
   const auto check = [&](auto key, bool before_attitude, bool orbit) {
@@ -26,7 +27,8 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   };
   hana::for_each(kBefore, [&](auto key) { check(key, true, false); });
   hana::for_each(kAfter, [&](auto key) { check(key, false, false); });
-  hana::for_each(kOrbit, [&](auto key) { check(key, true, true); });
+  hana::for_each(kConic, [&](auto key) { check(key, true, true); });
+  hana::for_each(kSky, [&](auto key) { check(key, true, true); });
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {

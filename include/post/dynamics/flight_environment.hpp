@@ -25,6 +25,8 @@
 #include "post/planet/geopotential.hpp"
 #include "post/planet/planet.hpp"
 #include "post/planet/planet_frames.hpp"
+#include "post/planet/sidereal_time.hpp"
+#include "post/planet/sun.hpp"
 #include "post/planet/wind.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
@@ -97,7 +99,11 @@ class FlightEnvironment {
   }
 
   /// \brief The Greenwich hour angle at t = 0 (rad): the epoch's, less the turn since.
-  T hour_angle_at_zero() const { return site_.greenwich_hour_angle - planet_.rotation_rate * site_.time; }
+  T hour_angle_at_zero() const {
+    const T at_start =
+        site_.julian_date ? greenwich_mean_sidereal_time(*site_.julian_date) : site_.greenwich_hour_angle;
+    return at_start - planet_.rotation_rate * site_.time;
+  }
 
   /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
   /// time `t` (s) and state `x` under the phase data `active`, and returns the velocity relative
@@ -153,6 +159,8 @@ class FlightEnvironment {
       f.greenwich_hour_angle = detail::turn_angle(hour_angle_at_zero() + planet_.rotation_rate * t);
       f.right_ascension_of_node = detail::turn_angle(f.longitude_of_node + hour_angle_at_zero());
       tracking_variables(t, r, v_relative, f);
+      f.shadow_function = site_.julian_date ? shadow_function(r, sun_position_eci(t), planet_.equatorial_radius)
+                                            : T(std::numeric_limits<double>::quiet_NaN());
     } else if (all || active.guidance_mode != 0) {
       clear_orbit_variables(f);  // user guidance reads the dictionary whole: it finds them NaN
     }
@@ -170,6 +178,16 @@ class FlightEnvironment {
   }
 
  private:
+  /// The Sun's position (m, ECI) at time `t`: at the site's date plus `t - time`, turned from the
+  /// vernal equinox to the inertial frame's x axis (the Greenwich meridian at t = 0).
+  Vector3<Eci, T> sun_position_eci(const T& t) const {
+    using std::cos;
+    using std::sin;
+    const Vector3<VernalEquinox, T> s = sun_position(T(*site_.julian_date + (t - site_.time) / T(86400.0)));
+    const T c = cos(hour_angle_at_zero()), h = sin(hour_angle_at_zero());
+    return Vector3<Eci, T>(c * s.x() + h * s.y(), c * s.y() - h * s.x(), s.z());
+  }
+
   /// The dictionary's tracking data from the site's station, or NaN without one.
   void tracking_variables(const T& t, const Vector3<Eci, T>& r, const Vector3<Eci, T>& v_relative,
                           FlightVariables<T>& f) const {

@@ -46,6 +46,9 @@ struct LaunchSite {
   T time{};  ///< s, the trajectory's time at the start (the planet has turned Omega_p t since t = 0)
   /// rad, the Greenwich hour angle at the start: the epoch, which places the vernal equinox
   T greenwich_hour_angle{};
+  /// Or the UT1 Julian date at `time`, which sets the hour angle (the Greenwich mean sidereal
+  /// time of the date) and places the Sun (`shadow_function`); none: no Sun.
+  std::optional<T> julian_date;
   /// The position and velocity in ECI at `time`, instead of the site's fields (an orbital start).
   std::optional<ConicState<Eci, T>> inertial_state;
   /// Or the conic elements of the start about the planet's centre (ECI at `time`).
@@ -88,6 +91,13 @@ struct LaunchSite {
     if (inertial_state &&
         !(inertial_state->position.components().allFinite() && inertial_state->velocity.components().allFinite())) {
       throw InputError("LaunchSite::inertial_state is not finite", "give a finite position (m) and velocity (m/s)");
+    }
+    if (julian_date && !(isfinite(*julian_date) && greenwich_hour_angle == T(0))) {
+      std::ostringstream problem;
+      problem << "LaunchSite::julian_date is " << *julian_date << " with a Greenwich hour angle of "
+              << greenwich_hour_angle << " rad";
+      throw InputError(problem.str(),
+                       "give the epoch one way: a finite julian_date (which sets the hour angle) or the hour angle");
     }
     if (tracking_station) tracking_station->validate();
     return *this;

@@ -336,8 +336,7 @@ class TrajectoryProblem {
     double best = sense * (result.phase_starts[from].variables.*r.field);
     for (std::size_t i = first; i < end; ++i) {
       const double y = sense * (samples[i].variables.*r.field);
-      if (!(y >= best)) continue;
-      best = y;
+      best = std::max(best, y);
       if (i == first || i + 1 >= end) continue;
       const double t0 = samples[i - 1].variables.time, t1 = samples[i].variables.time;
       const double t2 = samples[i + 1].variables.time;

@@ -85,51 +85,65 @@ struct VariablesAfterAttitude {
 /// and the apoapsis speed is NaN; on a rectilinear path (no plane) the plane's angles are NaN; a
 /// conic that does not descend through the surface ahead has NaN impact variables.
 template <Scalar T>
-struct OrbitVariables {
-  BOOST_HANA_DEFINE_STRUCT(OrbitVariables, (T, radius),   // m, from the planet's centre
-                           (T, geodetic_latitude),        // rad, of the surface normal through the vehicle
-                           (T, inertial_azimuth),         // rad, of the inertial velocity, clockwise from north
-                           (T, relative_azimuth),         // rad, of the Earth-relative velocity
-                           (T, semi_major_axis),          // m, negative on a hyperbola
-                           (T, eccentricity),             // -
-                           (T, inclination),              // rad
-                           (T, longitude_of_node),        // rad, of the ascending node from the inertial x axis
-                           (T, argument_of_periapsis),    // rad
-                           (T, true_anomaly),             // rad
-                           (T, argument_of_latitude),     // rad, from the node to the vehicle (omega + nu)
-                           (T, eccentric_anomaly),        // rad (E; H on a hyperbola, D on a parabola)
-                           (T, mean_anomaly),             // rad
-                           (T, semi_latus_rectum),        // m
-                           (T, apoapsis_radius),          // m
-                           (T, periapsis_radius),         // m
-                           (T, apoapsis_altitude),        // m above the oblate surface under the apoapsis
-                           (T, periapsis_altitude),       // m above the oblate surface under the periapsis
-                           (T, periapsis_latitude),       // rad, geocentric
-                           (T, orbital_energy),           // J/kg, v^2/2 - mu/r
-                           (T, angular_momentum),         // m^2/s
-                           (T, period),                   // s
-                           (T, time_to_periapsis),        // s
-                           (T, time_since_periapsis),     // s
-                           (T, time_to_apoapsis),         // s
-                           (T, circular_speed),           // m/s, sqrt(mu / r)
-                           (T, periapsis_speed),          // m/s
-                           (T, apoapsis_speed),           // m/s
-                           (T, speed_to_circularize),     // m/s, |circular velocity - velocity|
-                           (T, time_to_impact),           // s, to the vacuum impact on the surface (orbit/impact.hpp)
-                           (T, impact_latitude),          // rad, geodetic, of the vacuum impact
-                           (T, impact_longitude),         // rad, planet-fixed, at the impact's time
-                           (T, impact_speed),             // m/s, inertial, at the vacuum impact
+struct ConicVariables {
+  BOOST_HANA_DEFINE_STRUCT(ConicVariables, (T, radius),  // m, from the planet's centre
+                           (T, geodetic_latitude),       // rad, of the surface normal through the vehicle
+                           (T, inertial_azimuth),        // rad, of the inertial velocity, clockwise from north
+                           (T, relative_azimuth),        // rad, of the Earth-relative velocity
+                           (T, semi_major_axis),         // m, negative on a hyperbola
+                           (T, eccentricity),            // -
+                           (T, inclination),             // rad
+                           (T, longitude_of_node),       // rad, of the ascending node from the inertial x axis
+                           (T, argument_of_periapsis),   // rad
+                           (T, true_anomaly),            // rad
+                           (T, argument_of_latitude),    // rad, from the node to the vehicle (omega + nu)
+                           (T, eccentric_anomaly),       // rad (E; H on a hyperbola, D on a parabola)
+                           (T, mean_anomaly),            // rad
+                           (T, semi_latus_rectum),       // m
+                           (T, apoapsis_radius),         // m
+                           (T, periapsis_radius),        // m
+                           (T, apoapsis_altitude),       // m above the oblate surface under the apoapsis
+                           (T, periapsis_altitude),      // m above the oblate surface under the periapsis
+                           (T, periapsis_latitude),      // rad, geocentric
+                           (T, orbital_energy),          // J/kg, v^2/2 - mu/r
+                           (T, angular_momentum),        // m^2/s
+                           (T, period),                  // s
+                           (T, time_to_periapsis),       // s
+                           (T, time_since_periapsis),    // s
+                           (T, time_to_apoapsis),        // s
+                           (T, circular_speed),          // m/s, sqrt(mu / r)
+                           (T, periapsis_speed),         // m/s
+                           (T, apoapsis_speed),          // m/s
+                           (T, speed_to_circularize),    // m/s, |circular velocity - velocity|
+                           (T, time_to_impact),          // s, to the vacuum impact on the surface (orbit/impact.hpp)
+                           (T, impact_latitude),         // rad, geodetic, of the vacuum impact
+                           (T, impact_longitude),        // rad, planet-fixed, at the impact's time
+                           (T, impact_speed));           // m/s, inertial, at the vacuum impact
+};
+
+/// \brief What depends on the epoch and the ground (seed Table 10): the hour angle and the
+/// node's right ascension, a tracking station's view (dynamics/tracking_station.hpp; NaN without
+/// a station) and the planet's shadow (planet/sun.hpp; NaN without a date).
+template <Scalar T>
+struct SkyVariables {
+  BOOST_HANA_DEFINE_STRUCT(SkyVariables,
                            (T, greenwich_hour_angle),     // rad, from the vernal equinox (the epoch's, turning)
                            (T, right_ascension_of_node),  // rad, of the ascending node from the vernal equinox
                            (T, station_elevation),        // rad, above the tracking station's horizon
                            (T, station_azimuth),          // rad, from the station, clockwise from north
                            (T, station_range),            // m, from the station
-                           (T, station_range_rate));      // m/s, from the station, positive receding
+                           (T, station_range_rate),       // m/s, from the station, positive receding
+                           (T, shadow_function));         // -, the Sun's disk seen: 1 lit, 0 in the umbra
 };
 
+/// \brief The variables computed on demand (dynamics/orbit_variables.hpp): at the samples and
+/// where a phase reads one.
+template <Scalar T>
+struct OrbitVariables : ConicVariables<T>, SkyVariables<T> {};
+
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
-/// motion. Its three parts are reflected (Boost.Hana, at most 40 fields each), so the names are
-/// checked against `kFlightVariableInfo`.
+/// motion. Its parts are reflected (Boost.Hana, at most 39 fields each), so the names are checked
+/// against `kFlightVariableInfo`.
 template <Scalar T>
 struct FlightVariables : VariablesBeforeAttitude<T>, VariablesAfterAttitude<T>, OrbitVariables<T> {};
 
@@ -153,7 +167,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 86> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 87> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
@@ -241,6 +255,7 @@ inline constexpr std::array<FlightVariableInfo<T>, 86> kFlightVariableInfo{{
     {"station_azimuth", "", Dimension::angle, &FlightVariables<T>::station_azimuth, true, true},
     {"station_range", "", Dimension::length, &FlightVariables<T>::station_range, true, true},
     {"station_range_rate", "", Dimension::speed, &FlightVariables<T>::station_range_rate, true, true},
+    {"shadow_function", "", Dimension::dimensionless, &FlightVariables<T>::shadow_function, true, true},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.
