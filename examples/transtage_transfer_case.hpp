@@ -136,6 +136,7 @@ inline Phase final_coast() {
           .end = {"argument_of_latitude", 0.0}};
 }
 
+/// The phases of `lists`, one list after the other.
 template <class... Lists>
 std::vector<Phase> joined(const Lists&... lists) {
   std::vector<Phase> phases;
