@@ -34,7 +34,7 @@ std::optional<Rotation<Geographic, Eci, T>> heading_axes(const Vector3<Eci, T>& 
   const Vector3<Eci, T> down = -r.normalized();
   const Vector3<Eci, T> horizontal = v - down * dot(v, down);
   const T horizontal2 = horizontal.squared_norm();
-  if (!(horizontal2 > T(1e-24) * v.squared_norm()) || !(horizontal2 > T(0))) return std::nullopt;
+  if (!(horizontal2 > T(1e-24) * v.squared_norm())) return std::nullopt;
   const Vector3<Eci, T> x = horizontal / sqrt(horizontal2);
   return Rotation<Geographic, Eci, T>::from_axes(x, cross(down, x), down);
 }

@@ -181,11 +181,8 @@ class FlightEnvironment {
   /// The Sun's position (m, ECI) at time `t`: at the site's date plus `t - time`, turned from the
   /// vernal equinox to the inertial frame's x axis (the Greenwich meridian at t = 0).
   Vector3<Eci, T> sun_position_eci(const T& t) const {
-    using std::cos;
-    using std::sin;
-    const Vector3<VernalEquinox, T> s = sun_position(T(*site_.julian_date + (t - site_.time) / T(86400.0)));
-    const T c = cos(hour_angle_at_zero()), h = sin(hour_angle_at_zero());
-    return Vector3<Eci, T>(c * s.x() + h * s.y(), c * s.y() - h * s.x(), s.z());
+    return eci_from_vernal_equinox(hour_angle_at_zero()) *
+           sun_position(T(*site_.julian_date + (t - site_.time) / T(86400.0)));
   }
 
   /// The dictionary's tracking data from the site's station, or NaN without one.
