@@ -58,10 +58,11 @@ if(POST_BUILD_TESTS)
     COMMAND transtage_transfer --output-dir ${CMAKE_CURRENT_BINARY_DIR}/transtage_transfer_output)
   set_tests_properties(example_transtage_transfer_files PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*impulsive/search.json.*wrote .*profile.csv")
-  # Example 5: both formulations converge, to payloads of 2700-2899 lb (the seed's is 2784.66 lb).
+  # Example 5: both formulations converge, to payloads of 2700-2899 lb (the seed's is 2784.66 lb)
+  # that agree to 1e-4 (docs/orbit.md, "Example 5").
   add_test(NAME example_geostationary_decomposition_json COMMAND geostationary_decomposition --json)
   set_tests_properties(example_geostationary_decomposition_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "^\\{\"decomposition\": \\{\"status\": \"converged\", .*\"payload_lb\": 2[78][0-9][0-9]\\..*\"whole\": \\{\"status\": \"converged\", .*\"payload_lb\": 2[78][0-9][0-9]\\.")
+    PASS_REGULAR_EXPRESSION "^\\{\"decomposition\": \\{\"status\": \"converged\", .*\"payload_lb\": 2[78][0-9][0-9]\\..*\"whole\": \\{\"status\": \"converged\", .*\"payload_lb\": 2[78][0-9][0-9]\\..*\"payload_difference\": ([0-9.]+e-(0[5-9]|[1-9][0-9])|0)\\}")
   add_test(NAME example_geostationary_decomposition_files
     COMMAND geostationary_decomposition --output-dir ${CMAKE_CURRENT_BINARY_DIR}/geostationary_decomposition_output)
   set_tests_properties(example_geostationary_decomposition_files PROPERTIES

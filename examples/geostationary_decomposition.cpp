@@ -167,8 +167,10 @@ int main(int argc, char** argv) {
                    "SP3(3x3) circularization\n\n";
     }
     post::SearchResult decomposed_result = example::optimize(master, options(), line.json ? nullptr : &print_master);
-    const auto solution = master.solve(decomposed_result.controls, full.initial());
-    post::SimulationResult<> decomposed_flight = full.evaluate(solution.controls).result;
+    // Solved again from the search's last subproblem solutions: a fresh start may find SP3's other
+    // root (case header, `targets`).
+    const Eigen::VectorXd solution = master.evaluate(decomposed_result.controls).solution;
+    post::SimulationResult<> decomposed_flight = full.evaluate(solution).result;
     const Solved decomposed{std::move(decomposed_result), master.trajectory_runs(), mission_of(decomposed_flight),
                             std::move(decomposed_flight)};
 

@@ -156,7 +156,7 @@ inline post::AdamsIntegration coasting() {
 /// and length (s); the circularization's pitch and yaw (deg) and length (s), from the ascending
 /// node (the deck's event 300, latitude 0), where SP2 places the apogee.
 inline std::vector<double> guess() {
-  return {-0.462, 0.128, 27.4, 168.3, 0.0, 293.5, 0.31, 37.3, 104.7};
+  return {-0.462, 0.128, 27.4, 168.3, 0.0, 293.5, 0.31, 37.1, 104.6};
 }
 
 /// The phases of the whole mission from the controls `u` of `guess()`.
@@ -236,7 +236,13 @@ inline post::EventPoint after(const char* phase) {
 /// apogee altitude and argument of perigee), SP3's three (the drift orbit's apogee and perigee
 /// altitudes, its inclination), then the master's two: the propellant reserve and the park
 /// coast's floor (with the atmosphere off, the lower the park orbit's perigee the cheaper the
-/// apogee-raising burn, down to the ground: the floor keeps it 50 n mi up). `whole` leaves out the two
+/// apogee-raising burn, down to the ground: the floor keeps it 50 n mi up). The drift orbit's
+/// inclination is 0.1 deg, an equality: 0 is the apex of a cone (the inclination's magnitude),
+/// which a burn started at the node cannot reach, and SP3's Newton-Raphson needs an equation. Its
+/// orbit normal then lies on a 0.1 deg circle about the pole, which the burn's yaw crosses twice:
+/// two roots, the one short of the pole the cheaper (7.6 lb of propellant at the optimum). The
+/// subproblem finds the root nearest its start: `guess()` starts on the cheaper one, and each
+/// master point solves from the last. `whole` leaves out the two
 /// whose values the master moves (P1 has no such targets: the speed and inclination are free).
 inline std::vector<post::Target> targets(bool whole) {
   using post::Relation;
@@ -262,11 +268,7 @@ inline std::vector<post::Target> targets(bool whole) {
        .at = after("drift"),
        .value = geo - kDriftBelow * kNauticalMile,
        .tolerance = 5.0 * kNauticalMile},
-      {.variable = "inclination",
-       .at = after("drift"),
-       .relation = Relation::at_most,
-       .value = 0.1 * kDegree,
-       .tolerance = 0.01 * kDegree},
+      {.variable = "inclination", .at = after("drift"), .value = 0.1 * kDegree, .tolerance = 0.01 * kDegree},
       {.variable = "propellant_mass",
        .at = after("drift"),
        .relation = Relation::at_least,

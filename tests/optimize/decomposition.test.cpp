@@ -139,6 +139,9 @@ TEST_CASE("a formulation that is not a decomposition of the full problem is refu
   f.subproblems[0].targets.clear();
   refused(f, "the subproblem first has 2 controls and 0 targets");
   f = formulation();
+  f.subproblems[1].targets = {3};
+  refused(f, "the subproblem second has the inequality budget");
+  f = formulation();
   f.master.clear();
   refused(f, "the master problem has no controls");
   f = formulation();

@@ -27,7 +27,8 @@
 namespace post {
 
 /// \brief A segment's targeting problem: the full problem's controls it moves and the targets it
-/// meets, by their indices in the full problem's lists.
+/// meets, by their indices in the full problem's lists. The targets are equalities (the master
+/// differentiates through the segment's solution, which an inactive inequality leaves free).
 struct Subproblem {
   std::string name;
   std::vector<std::size_t> controls;
@@ -156,8 +157,16 @@ class Decomposition {
       }
       for (std::size_t j : s.controls)
         claim(control_owner, j, static_cast<int>(k), "control", s.name);
-      for (std::size_t i : s.targets)
+      for (std::size_t i : s.targets) {
         claim(target_owner, i, static_cast<int>(k), "target", s.name);
+        if (full_.constraints()[i].relation != Relation::equal) {
+          throw InputError("the subproblem " + s.name + " has the inequality " + full_.constraints()[i].name +
+                               ": where it is not active the segment's solution is not unique, and the master's "
+                               "sensitivities through it are noise",
+                           "give the subproblem equality targets, and leave the inequality to the master (a target "
+                           "no subproblem meets)");
+        }
+      }
     }
     for (const MasterControl& c : formulation_.master) {
       if (!(c.perturbation != 0.0 && std::isfinite(c.perturbation)) || (c.initial && !std::isfinite(*c.initial)) ||
