@@ -108,6 +108,8 @@ struct SteeringTable;
 template <Scalar T = double>
 struct SteeringToEvent;
 template <Scalar T = double>
+struct SteeringAtRate;
+template <Scalar T = double>
 struct SteeringFeedback;
 template <Scalar T = double>
 struct SteeringEquation;

@@ -1,7 +1,8 @@
 // Trajectories as optimization problems: restarted perturbed runs equal full reruns to the bit,
 // results do not depend on the thread count, symmetric differences are second-order accurate,
 // the seed's Example 1 converges to POST's optimum from a far guess, the payload as a control
-// meets the rocket equation, and bad formulations are diagnosed.
+// meets the rocket equation, a reorientation's target is a control, and bad formulations are
+// diagnosed.
 
 #include <post/optimize.hpp>
 #include <post/planet/no_atmosphere.hpp>
@@ -167,4 +168,23 @@ TEST_CASE("the payload (WPLD) as a control: the largest that reaches a speed is 
   auto flown = phases;
   flown.front().payload_mass = result.controls[0];
   CHECK(sim.run(flown).final.variables.payload_weight == doctest::Approx(9.80665 * payload).epsilon(1e-9));
+}
+
+TEST_CASE("a reorientation's target as a control: the attitude it holds once arrived") {
+  const post::Planet<> free_space{"free space", 6.4e6, 6.4e6, 1.0, 0, 0, 0, 0};
+  const post::test::VacuumSimulator sim(free_space, post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
+  const std::vector<post::PhaseInput<>> phases{
+      {.name = "turn",
+       .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0}}},
+       .pitch = post::SteeringAtRate<>{0.1, 0.02},
+       .end = {"time_since_event", 50.0}}};
+  const post::SearchFormulation search{
+      .controls = {{.name = "pitch_target",
+                    .handle = post::control::SteeringTarget{"turn", post::SteeringChannel::pitch},
+                    .initial = 0.1,
+                    .perturbation = 1e-4}},
+      .targets = {{.variable = "pitch", .value = 0.3, .tolerance = 1e-9}}};
+  const auto result = post::newton_raphson(post::TrajectoryProblem(sim, phases, search));
+  REQUIRE(result.status == post::SearchStatus::converged);
+  CHECK(result.controls[0] == doctest::Approx(0.3).epsilon(1e-9));
 }

@@ -1,6 +1,8 @@
 // Linear feedback steering (seed eq. 23): the command is its formula at every point, respects
-// its limits, and closes the loop on the controlled variable. Models that read the angle-like
-// dictionary variables (latitude, path angles, altitude rate, sideslip) get them computed.
+// its limits, and closes the loop on the controlled variable. Reorientation at a rate (Table 9):
+// each channel turns linearly to its target and holds it, the phase ends when the last arrives,
+// and adaptive steps end at the arrivals. Models that read the angle-like dictionary variables
+// (latitude, path angles, altitude rate, sideslip) get them computed.
 
 #include <post/planet/exponential_atmosphere.hpp>
 #include <post/planet/no_atmosphere.hpp>
@@ -134,4 +136,57 @@ TEST_CASE("coefficient terms in angle-like variables see them computed inside th
   CHECK(v.inertial_flight_path_angle > 0.5);
   CHECK(std::abs(v.sideslip_angle) > 1e-3);
   CHECK(without.velocity.components() == with_dictionary.velocity.components());
+}
+
+TEST_CASE("a reorientation at a rate turns each channel linearly to its target, then holds it") {
+  const post::Simulator<post::NoAtmosphere<>> sim(flat_free_space(), post::NoAtmosphere<>(),
+                                                  post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
+  // From pitch 0.2 rad and yaw 0 at 5 s: pitch to -0.3 at 0.05 rad/s (10 s), yaw to 0.1 at
+  // 0.02 rad/s (5 s); the phase ends when both have arrived, then holds for 5 s.
+  const post::PhaseInput<> tipped{.name = "tipped",
+                                  .stage = test_stage(),
+                                  .pitch = post::SteeringPolynomial<>{0.2, {}},
+                                  .step = 0.25,
+                                  .end = {"time", 5.0}};
+  const post::PhaseInput<> turn{.name = "turn",
+                                .pitch = post::SteeringAtRate<>{-0.3, 0.05},
+                                .yaw = post::SteeringAtRate<>{0.1, 0.02},
+                                .end = {"reorientation_time_left", 0.0}};
+  const post::PhaseInput<> hold{.name = "hold", .end = {"time_since_event", 5.0}};
+  const auto result = sim.run({tipped, turn, hold});
+  REQUIRE(result.phase_starts.size() == 3);
+  CHECK(result.phase_starts[2].variables.time == doctest::Approx(15.0).epsilon(1e-12));
+  CHECK(result.phase_starts[1].variables.reorientation_time_left == doctest::Approx(10.0).epsilon(1e-12));
+  // The laws carry into "hold" at their targets: arrived at its start.
+  CHECK(result.final.variables.reorientation_time_left == doctest::Approx(-5.0).epsilon(1e-12));
+  CHECK(std::isnan(result.samples.front().variables.reorientation_time_left));
+  for (const auto& s : result.samples) {
+    const auto& v = s.variables;
+    CAPTURE(v.time);
+    const double since = std::clamp(v.time - 5.0, 0.0, 10.0);
+    CHECK(v.pitch == doctest::Approx(0.2 - 0.05 * since).epsilon(1e-12));
+    CHECK(v.yaw == doctest::Approx(std::min(0.02 * since, 0.1)).epsilon(1e-12));
+  }
+
+  // The yaw's arrival at 10 s is a kink in the thrust direction: adaptive steps end there, so a
+  // tight DOPRI5 run meets a fine RK4 run whose steps fall on both arrivals.
+  auto adaptive = turn;
+  post::StepControl tight;
+  tight.relative_tolerance = 1e-12;
+  tight.absolute_tolerance = 1e-9;
+  adaptive.integrator = post::AdaptiveIntegration<post::DormandPrince54>{tight};
+  auto fine = turn;
+  fine.step = 0.01;
+  const auto adaptive_run = sim.run({tipped, adaptive});
+  CHECK(std::any_of(adaptive_run.samples.begin(), adaptive_run.samples.end(),
+                    [](const auto& s) { return std::abs(s.variables.time - 10.0) < 1e-6; }));
+  const auto& a = adaptive_run.final.state;
+  const auto f = sim.run({tipped, fine}).final.state;
+  CHECK((a.velocity - f.velocity).norm() < 1e-9 * f.velocity.norm());
+  CHECK((a.position - f.position).norm() < 1e-9 * (f.position.norm() - 1.0e6));
+
+  auto backwards = turn;
+  backwards.pitch = post::SteeringAtRate<>{-0.3, -0.05};
+  CHECK_THROWS_WITH_AS(sim.run({tipped, backwards}), doctest::Contains("reorientation to -0.3 rad at -0.05 rad/s"),
+                       post::InputError);
 }

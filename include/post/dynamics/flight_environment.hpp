@@ -121,6 +121,7 @@ class FlightEnvironment {
     const auto& reads = active.reads;
     f.time = t;
     f.time_since_event = t - active.event_time;
+    f.reorientation_time_left = active.reorientation_end - f.time_since_event;
     if (all || reads.time_references) {
       f.time_reference_1 = active.time_reference(0, t);
       f.time_reference_2 = active.time_reference(1, t);

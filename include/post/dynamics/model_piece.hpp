@@ -16,8 +16,9 @@
 namespace post {
 
 /// \brief The piece: the atmosphere's layer (for atmospheres that tell), the (alpha, Mach)
-/// intervals of lift/drag tables, whether the acceleration limit throttles, and the intervals of
-/// steering tables and of the throttle table. Within a piece the equations are smooth.
+/// intervals of lift/drag tables, whether the acceleration limit throttles, each channel's
+/// steering-table interval or whether its turn at a rate has arrived, and the throttle table's
+/// interval. Within a piece the equations are smooth.
 using ModelPiece = std::array<std::ptrdiff_t, 10>;
 
 /// \brief The piece of the dictionary `v` (an evaluation's) under `active` in `atmosphere`.
@@ -41,8 +42,11 @@ ModelPiece model_piece(const Atmosphere& atmosphere, const PhaseData<T, Models>&
   }
   key[5] = v.throttle < T(1);
   for (int c = 0; c < 3; ++c) {
-    if (const auto* table = model_if<SteeringTable<T>>(active.channel[c].law)) {
-      key[6 + c] = table->table.piece(v.*active.channel[c].argument)[0];
+    const auto& channel = active.channel[c];
+    if (const auto* table = model_if<SteeringTable<T>>(channel.law)) {
+      key[6 + c] = table->table.piece(v.*channel.argument)[0];
+    } else {
+      key[6 + c] = channel.arrived(v.*channel.argument);
     }
   }
   if (active.throttle) key[9] = active.throttle->table.piece(v.*active.throttle->argument)[0];

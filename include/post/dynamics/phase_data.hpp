@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -71,6 +72,8 @@ struct PhaseData {
   T impulsive_delta_v{};                       ///< m/s, the sum of the impulsive burns so far
   T payload_mass{};                            ///< kg, W_PLD / g0 (seed eq. 5), included in `stage.structure_mass`
   T event_time{};                              ///< s, the latest event
+  /// s since the event: when the last reorientation at a rate arrives (NaN: none in force)
+  T reorientation_end = T(std::numeric_limits<double>::quiet_NaN());
   /// The time references: each is base + rate (t - since).
   std::array<T, 3> time_reference_base{}, time_reference_rate{T(1), T(1), T(1)}, time_reference_since{};
   DictionaryReads reads;                       ///< what the phase's models read of the dictionary

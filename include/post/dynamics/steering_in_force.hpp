@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "post/core/one_of.hpp"
 #include "post/core/scalar.hpp"
@@ -21,8 +22,8 @@ struct SteeringInForce {
   Law law = SteeringPolynomial<T>{};
   FlightVariable<T> argument = &FlightVariables<T>::time_since_event;
   T start_angle{};     ///< rad: c0 of a polynomial, c1 of a piecewise-linear law
-  T start_argument{};  ///< y1 of a piecewise-linear law
-  T slope{};           ///< (c2 - c1) / (y2 - y1) of a piecewise-linear law
+  T start_argument{};  ///< y1 of a piecewise-linear law, the event's time since of a reorientation
+  T slope{};           ///< (c2 - c1) / (y2 - y1) of a piecewise-linear law, +-rate of a reorientation
   /// A feedback law's nominal argument, F_a, desired argument and Fdot_a (null: no rate term).
   std::array<FlightVariable<T>, 4> feedback{};
   bool zero = true;  ///< a polynomial that is 0 throughout (an unused channel)
@@ -37,7 +38,17 @@ struct SteeringInForce {
       return f->angle(known.*feedback[0], known.*feedback[1], known.*feedback[2],
                       feedback[3] ? known.*feedback[3] : T(0));
     }
-    return start_angle + slope * (y - start_argument);
+    const T swept = start_angle + slope * (y - start_argument);
+    if (const auto* turn = model_if<SteeringAtRate<T>>(law)) return arrived(y) ? turn->target : swept;
+    return swept;
+  }
+
+  /// \brief True when a reorientation at a rate has reached its target at `y`, the time since
+  /// the event.
+  bool arrived(const T& y) const {
+    using std::abs;
+    const auto* turn = model_if<SteeringAtRate<T>>(law);
+    return turn && !(abs(turn->target - start_angle) > turn->rate * (y - start_argument));
   }
 
   /// \brief The angle without a feedback law's feedback terms: its nominal profile c1, within

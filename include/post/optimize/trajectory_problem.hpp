@@ -43,7 +43,7 @@ struct SteeringCoefficient {
 };
 
 /// The target angle (rad) of a phase's piecewise-linear steering on `channel` (`SteeringToEvent`,
-/// POST's DBANK, DALPHA, ...).
+/// POST's DBANK, DALPHA, ...) or of its reorientation at a rate (`SteeringAtRate`).
 struct SteeringTarget {
   std::string phase;
   SteeringChannel channel = SteeringChannel::roll;
@@ -475,7 +475,13 @@ class TrajectoryProblem {
     }
   }
   void set(const control::SteeringTarget& h, const std::string& name, double value, Phase& phase) const {
-    law<SteeringToEvent<double>>(phase, h.channel, name, "piecewise-linear steering").target = value;
+    auto& steering = channel(phase, h.channel);
+    if (auto* turn = steering ? model_if<SteeringAtRate<double>>(*steering) : nullptr) {
+      turn->target = value;
+    } else {
+      law<SteeringToEvent<double>>(phase, h.channel, name, "piecewise-linear steering or reorientation at a rate")
+          .target = value;
+    }
   }
   void set(const control::SteeringTableValue& h, const std::string& name, double value, Phase& phase) const {
     auto& table = law<SteeringTable<double>>(phase, h.channel, name, "steering table");

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -361,6 +362,7 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
   using Law = typename PhaseInput<T, Models>::Law;
   const std::optional<Law>* given[3] = {&input.roll, &input.yaw, &input.pitch};
   active.feedback_after_attitude = false;
+  active.reorientation_end = T(std::numeric_limits<double>::quiet_NaN());
   for (int c = 0; c < 3; ++c) {
     auto& channel = active.channel[c];
     if (*given[c]) visit_model([&](const auto& law) { channel.law = law; }, **given[c]);
@@ -399,6 +401,14 @@ void resolve_steering(const PhaseInput<T, Models>& input, const EndCriterion<T>&
         throw InputError(problem.str(), "give the phase an end event that lies ahead");
       }
       channel.slope = (to_event->target - channel.start_angle) / (end.value - channel.start_argument);
+    } else if (const auto* turn = model_if<SteeringAtRate<T>>(channel.law)) {
+      using std::abs;
+      turn->validate();
+      channel.argument = &FlightVariables<T>::time_since_event;
+      channel.start_argument = start.time_since_event;
+      channel.slope = turn->target < channel.start_angle ? -turn->rate : turn->rate;
+      const T arrival = channel.start_argument + abs(turn->target - channel.start_angle) / turn->rate;
+      if (!(arrival <= active.reorientation_end)) active.reorientation_end = arrival;
     }
   }
 }

@@ -23,6 +23,7 @@ template <Scalar T>
 struct VariablesBeforeAttitude {
   BOOST_HANA_DEFINE_STRUCT(VariablesBeforeAttitude, (T, time),  // s
                            (T, time_since_event),               // s, since the phase's start event
+                           (T, reorientation_time_left),        // s, to the turns at a rate (SteeringAtRate)
                            (T, time_reference_1),               // s, POST's TIMRF1 (phase.hpp, TimeReference)
                            (T, time_reference_2),               // s, TIMRF2
                            (T, time_reference_3),               // s, TIMRF3
@@ -188,9 +189,10 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 98> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 99> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
+    {"reorientation_time_left", "", Dimension::time, &FlightVariables<T>::reorientation_time_left},
     {"time_reference_1", "TIMRF1", Dimension::time, &FlightVariables<T>::time_reference_1},
     {"time_reference_2", "TIMRF2", Dimension::time, &FlightVariables<T>::time_reference_2},
     {"time_reference_3", "TIMRF3", Dimension::time, &FlightVariables<T>::time_reference_3},

@@ -76,7 +76,7 @@ struct Aerodynamics {
 };
 
 /// \brief The steering a phase may give: the laws `SteeringPolynomial`, `SteeringTable`,
-/// `SteeringToEvent` and `SteeringFeedback`, and generalized acceleration steering
+/// `SteeringToEvent`, `SteeringAtRate` and `SteeringFeedback`, and generalized acceleration steering
 /// (`AccelerationSteering`). A channel no phase has steered holds its angle, as the constant
 /// polynomial does, whatever the list.
 template <template <Scalar> class... Laws>
@@ -118,8 +118,8 @@ struct IntegratedOutputs {
 
 using AllEngines = Engines<RocketEngine, Turbojet, Ramjet>;
 using AllAerodynamics = Aerodynamics<LiftDragAerodynamics, CoefficientAerodynamics>;
-using AllSteering =
-    Steering<SteeringPolynomial, SteeringTable, SteeringToEvent, SteeringFeedback, AccelerationSteering>;
+using AllSteering = Steering<SteeringPolynomial, SteeringTable, SteeringToEvent, SteeringAtRate, SteeringFeedback,
+                             AccelerationSteering>;
 using AllHeatRates = HeatRates<ChapmanHeating, TableHeating, UserHeating>;
 using AllIntegrators = Integrators<FixedStepRk4, AdaptiveIntegration<DormandPrince54>, AdaptiveIntegration<Dop853>,
                                    AdamsIntegration, EnckeIntegration<ClassicalRungeKutta4>, LaplaceIntegration>;

@@ -80,6 +80,29 @@ struct SteeringToEvent {
   }
 };
 
+/// \brief Reorientation at a rate (seed Table 9; Example 3's RCS turns, their kinematics, not their
+/// dynamics): the angle turns from its value at the phase's start (c1, carried) toward `target`
+/// (c2, rad) at `rate` (rad/s) in the time since the event, and holds c2 once there:
+/// `angle = c1 + sign(c2 - c1) min(rate (t - t_event), |c2 - c1|)`. The dictionary's
+/// `reorientation_time_left` is the time until the phase's last such channel arrives (negative
+/// after), so a phase can end when its turn is done.
+template <Scalar T>
+struct SteeringAtRate {
+  T target{};  ///< rad
+  T rate{};    ///< rad/s, positive
+
+  /// \brief Throws `InputError` when the target is not finite or the rate not positive and finite.
+  const SteeringAtRate& validate() const {
+    using std::isfinite;
+    if (!(isfinite(target) && rate > T(0) && isfinite(rate))) {
+      std::ostringstream problem;
+      problem << "the reorientation to " << target << " rad at " << rate << " rad/s cannot be flown";
+      throw InputError(problem.str(), "give a finite target angle in rad and a positive rate in rad/s");
+    }
+    return *this;
+  }
+};
+
 /// \brief Linear feedback steering (seed eq. 23):
 /// `angle = c1 + K_D (F_a - F_d) + K_R (Fdot_a - Fdot_d)`, limited to [min_angle, max_angle].
 /// The nominal profile c1 (rad) is a table in `nominal_variable`; the controlled variable F_a and
@@ -133,7 +156,8 @@ struct SteeringFeedback {
 
 /// \brief One attitude channel's law.
 template <Scalar T = double>
-using SteeringLaw = std::variant<SteeringPolynomial<T>, SteeringTable<T>, SteeringToEvent<T>, SteeringFeedback<T>>;
+using SteeringLaw =
+    std::variant<SteeringPolynomial<T>, SteeringTable<T>, SteeringToEvent<T>, SteeringAtRate<T>, SteeringFeedback<T>>;
 
 /// \brief The attitude `C_body_eci = R2(theta) R3(psi) R1(phi) C_reference_eci` (roll phi, then
 /// yaw psi, then pitch theta, rad): POST's inertial Euler angles from the launch frame, and with
