@@ -94,6 +94,8 @@ struct Turbojet;
 template <Scalar T = double>
 struct Ramjet;
 template <Scalar T = double>
+struct PerformanceTable;
+template <Scalar T = double>
 struct RocketEngine;
 template <Scalar T = double>
 class LiftDragAerodynamics;

@@ -1,6 +1,8 @@
-// The throttle as a table of a dictionary variable (seed Table 9) against the rocket equation in
-// free space: a constant throttle doubles the burn time, a linear one burns the integral of the
-// table, an adaptive integrator ends its steps at the table's breakpoints; and the tables refused.
+// The throttle, and a rocket's thrust and specific impulse, as tables of a dictionary variable
+// (seed Table 9) against the rocket equation in free space: a constant throttle doubles the burn
+// time, a linear one burns the integral of the table, an adaptive integrator ends its steps at the
+// table's breakpoints; a thrust trace burns its integral at the rocket equation's speed; a rising
+// Isp burns the closed-form propellant and gives the quadrature's speed; and the tables refused.
 
 #include <post/planet/no_atmosphere.hpp>
 #include <post/trajectory.hpp>
@@ -89,4 +91,95 @@ TEST_CASE("throttle tables that cannot be flown are refused, naming the problem"
       .name = "full", .throttle = post::ThrottleTable<double>{}, .end = {"time_since_event", 1.0}};
   const auto result = simulator().run({burn(in_time({0.0, 10.0}, {0.5, 0.5}), 1.0), full});
   CHECK(result.final.variables.throttle == 1.0);
+}
+
+namespace {
+
+/// A rocket of 300 s whose vacuum thrust falls from 1 MN to 0.5 MN over 60 s, then holds.
+post::RocketEngine<> traced_rocket() {
+  post::RocketEngine<> rocket{.vacuum_specific_impulse = 300.0};
+  rocket.vacuum_thrust_table = post::PerformanceTable<>{post::Table<1>({0.0, 60.0}, {1.0e6, 0.5e6}), "time"};
+  return rocket;
+}
+
+post::PhaseInput<> rockets_burn(std::vector<post::AllModels::engine<double>> engines, double duration) {
+  return {.name = "burn",
+          .stage = post::Stage<>{1.0e4, 4.0e4, std::move(engines)},
+          .step = 0.5,
+          .end = {"time_since_event", duration}};
+}
+
+}  // namespace
+
+TEST_CASE("a thrust trace burns its integral, and the speed is the rocket equation's at the common Isp") {
+  // The trace's 100 s burn 45 + 20 MN s, beside a constant 0.2 MN rocket's 20 MN s, at 300 s;
+  // the adaptive steps end at the trace's breakpoint.
+  const double mass = kStart - (65.0e6 + 20.0e6) / kExhaust;
+  auto fixed = rockets_burn({traced_rocket(), post::RocketEngine<>{0.2e6, 300.0}}, 100.0);
+  auto adaptive = fixed;
+  post::StepControl tight;
+  tight.relative_tolerance = 1e-12;
+  tight.absolute_tolerance = 1e-9;
+  adaptive.integrator = post::AdaptiveIntegration<post::DormandPrince54>{tight};
+  for (const auto& phase : {fixed, adaptive}) {
+    const auto result = simulator().run({phase});
+    const auto& f = result.final.variables;
+    CAPTURE(phase.integrator.has_value());  // the adaptive run
+    CHECK(relative_error(f.mass, mass) < 1e-12);
+    CHECK(relative_error(f.inertial_speed, kExhaust * std::log(kStart / mass)) < 1e-9);
+    CHECK(relative_error(f.thrust, 0.7e6) < 1e-12);  // 0.5 MN + 0.2 MN at 100 s
+    CHECK(std::isnan(f.velocity_margin));            // no single exhaust speed
+    CHECK(std::any_of(result.samples.begin(), result.samples.end(),
+                      [](const auto& s) { return std::abs(s.variables.time - 60.0) < 1e-6; }));
+  }
+}
+
+TEST_CASE("a specific impulse rising in time burns the closed-form propellant and gives the quadrature's speed") {
+  // Isp = 300 + 0.3 t s at a constant 1 MN: m(t) = m0 - T/(g0 b) ln(Isp(t)/Isp0), b = 0.3 s/s.
+  post::RocketEngine<> rocket{.vacuum_thrust = 1.0e6};
+  rocket.specific_impulse_table =
+      post::PerformanceTable<>{post::Table<1>({0.0, 100.0}, {300.0, 330.0}), "time_since_event"};
+  const double g0 = 9.80665, thrust = 1.0e6, b = 0.3;
+  const auto mass = [&](double t) { return kStart - thrust / (g0 * b) * std::log((300.0 + b * t) / 300.0); };
+  // Simpson's rule on T/m over 100 s (2000 intervals: error ~1e-15 of the integral).
+  double speed = 0.0;
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) {
+    const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    speed += weight * thrust / mass(100.0 * i / n);
+  }
+  speed *= 100.0 / n / 3.0;
+  auto phase = rockets_burn({rocket}, 100.0);
+  phase.step = 0.1;
+  const auto f = simulator().run({phase}).final.variables;
+  CHECK(relative_error(f.mass, mass(100.0)) < 1e-12);
+  CHECK(relative_error(f.inertial_speed, speed) < 1e-10);
+  CHECK(relative_error(f.mass_flow, thrust / (g0 * 330.0)) < 1e-12);
+}
+
+TEST_CASE("rocket tables that cannot be flown are refused, naming the problem") {
+  auto negative = traced_rocket();
+  negative.vacuum_thrust_table->table = post::Table<1>({0.0, 10.0}, {1.0e6, -1.0});
+  CHECK_THROWS_WITH_AS(simulator().run({rockets_burn({negative}, 5.0)}),
+                       doctest::Contains("the rocket's vacuum thrust table in time has the value -1 N"),
+                       post::InputError);
+  post::RocketEngine<> no_impulse{.vacuum_thrust = 1.0e6};
+  no_impulse.specific_impulse_table = post::PerformanceTable<>{post::Table<1>({0.0, 1.0}, {300.0, 0.0}), "time"};
+  CHECK_THROWS_WITH_AS(simulator().run({rockets_burn({no_impulse}, 5.0)}),
+                       doctest::Contains("specific impulse table in time has the value 0 s"), post::InputError);
+  auto by_attitude = traced_rocket();
+  by_attitude.vacuum_thrust_table->variable = "angle_of_attack";
+  CHECK_THROWS_WITH_AS(simulator().run({rockets_burn({by_attitude}, 5.0)}),
+                       doctest::Contains("a rocket's thrust table in 'angle_of_attack'"), post::InputError);
+  // Extrapolated past its end the trace goes negative: an error at the time it does.
+  auto extrapolated = traced_rocket();
+  extrapolated.vacuum_thrust_table->table =
+      post::Table<1>({0.0, 100.0}, {1.0e6, 0.5e6}, {.out_of_range = post::OutOfRange::extrapolate});
+  CHECK_THROWS_WITH_AS(simulator().run({rockets_burn({extrapolated}, 250.0)}),
+                       doctest::Contains("the rocket's tables give a vacuum thrust of -"), post::DomainError);
+  // A stage of a traced and a constant rocket cannot count only one: their shares change.
+  auto partial = rockets_burn({traced_rocket(), post::RocketEngine<>{0.5e6, 300.0}}, 5.0);
+  partial.propellant_engines = std::vector<std::size_t>{1};
+  CHECK_THROWS_WITH_AS(simulator().run({partial}), doctest::Contains("tabulated rockets, whose share"),
+                       post::InputError);
 }

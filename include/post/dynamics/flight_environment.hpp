@@ -133,9 +133,11 @@ class FlightEnvironment {
       f.payload_weight = active.payload_mass * T(kStandardGravity);
       f.weight = x.mass * T(kStandardGravity);
       f.propellant_mass = x.mass - active.stage.structure_mass;
-      // The rocket equation at the rockets' vacuum exhaust speed, sum |T_vac| / sum m_dot.
+      // The rocket equation at the rockets' vacuum exhaust speed, sum |T_vac| / sum m_dot; none
+      // where a rocket's is a table.
       f.velocity_margin =
-          active.rocket_mass_flow > T(0) && f.propellant_mass > T(0)
+          active.tabulated_rocket_count > 0 ? T(std::numeric_limits<double>::quiet_NaN())
+          : active.rocket_mass_flow > T(0) && f.propellant_mass > T(0)
               ? active.rocket_thrust_sum / active.rocket_mass_flow * log(x.mass / active.stage.structure_mass)
               : T(0);
       f.propellant_consumed = active.consumed_at_event + (active.mass_at_event - x.mass) * active.consumed_fraction;

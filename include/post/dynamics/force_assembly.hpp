@@ -80,6 +80,17 @@ template <Scalar T, class Environment, class Models, class State>
   Vector3<Body, T> full_thrust = active.rocket_vacuum_thrust - active.rocket_exit_area * known.pressure;
   T full_flow = active.rocket_mass_flow;
   T full_ideal = active.rocket_thrust_sum;
+  if constexpr (Models::template has_engine<RocketEngine<T>, T>) {
+    for (std::size_t i = 0; i < active.tabulated_rocket_count; ++i) {
+      const auto& tabulated = active.tabulated_rockets[i];
+      const RocketPerformance<T> rocket =
+          model_if<RocketEngine<T>>(active.stage.engines[tabulated.engine])
+              ->performance(known, tabulated.thrust_argument, tabulated.impulse_argument);
+      full_thrust += active.thrust_direction[tabulated.engine] * rocket.vacuum_thrust;
+      full_ideal += rocket.vacuum_thrust;
+      full_flow += rocket.mass_flow;
+    }
+  }
   if constexpr (Models::template has_engine<Turbojet<T>, T> || Models::template has_engine<Ramjet<T>, T>) {
     if (active.air_breathing_count > 0) {
       const EngineConditions<T> air{known.pressure, known.temperature, known.mach, known.dynamic_pressure};

@@ -57,6 +57,14 @@ struct PhaseData {
   std::array<Vector3<Body, T>, 15> thrust_direction{};  ///< of each engine
   std::array<std::size_t, 15> air_breathing{};          ///< indices of the turbojets and ramjets
   std::size_t air_breathing_count = 0;
+  /// A rocket whose thrust or Isp is a table (outside the sums above but for its exit area): its
+  /// index and the tables' arguments (null: the constant).
+  struct TabulatedRocket {
+    std::size_t engine = 0;
+    FlightVariable<T> thrust_argument = nullptr, impulse_argument = nullptr;
+  };
+  std::array<TabulatedRocket, 15> tabulated_rockets{};
+  std::size_t tabulated_rocket_count = 0;
   std::optional<std::vector<std::size_t>> propellant_engines;  ///< counted in propellant_consumed
   /// propellant_consumed = consumed_at_event + (mass_at_event - m) consumed_fraction (seed
   /// eq. 9): every engine burns at the common throttle, so the counted engines' share of the

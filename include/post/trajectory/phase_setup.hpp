@@ -11,6 +11,7 @@
 #include <concepts>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,7 +51,7 @@ void set_engines(PhaseData<T, Models>& active) {
   }
   active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
   active.rocket_thrust_sum = active.rocket_exit_area_sum = active.rocket_mass_flow = T(0);
-  active.air_breathing_count = 0;
+  active.air_breathing_count = active.tabulated_rocket_count = 0;
   if constexpr (Models::has_engines) {
     for (std::size_t e = 0; e < engines.size(); ++e) {
       visit_model(
@@ -58,11 +59,20 @@ void set_engines(PhaseData<T, Models>& active) {
             const Vector3<Body, T> u = engine.validate().direction();
             active.thrust_direction[e] = u;
             if constexpr (std::same_as<std::decay_t<decltype(engine)>, RocketEngine<T>>) {
-              active.rocket_vacuum_thrust += u * engine.vacuum_thrust;
               active.rocket_exit_area += u * engine.exit_area;
-              active.rocket_thrust_sum += abs(engine.vacuum_thrust);
               active.rocket_exit_area_sum += engine.exit_area;
-              active.rocket_mass_flow += engine.mass_flow(T(1));
+              if (engine.tabulated()) {
+                const auto argument = [](const std::optional<PerformanceTable<T>>& table, const char* use) {
+                  return table ? steering_argument<T>(table->variable, use) : nullptr;
+                };
+                active.tabulated_rockets[active.tabulated_rocket_count++] = {
+                    e, argument(engine.vacuum_thrust_table, "a rocket's thrust table in"),
+                    argument(engine.specific_impulse_table, "a rocket's specific impulse table in")};
+              } else {
+                active.rocket_vacuum_thrust += u * engine.vacuum_thrust;
+                active.rocket_thrust_sum += abs(engine.vacuum_thrust);
+                active.rocket_mass_flow += engine.mass_flow(T(1));
+              }
             } else {
               active.air_breathing[active.air_breathing_count++] = e;
             }
@@ -75,7 +85,7 @@ void set_engines(PhaseData<T, Models>& active) {
 /// Whether the engines in force burn: some thrust or flow at full throttle.
 template <Scalar T, class Models>
 bool burns(const PhaseData<T, Models>& active) {
-  return active.rocket_mass_flow > T(0) || active.air_breathing_count > 0;
+  return active.rocket_mass_flow > T(0) || active.air_breathing_count > 0 || active.tabulated_rocket_count > 0;
 }
 
 /// Cuts the engines in force: the stage's propellant is gone, so they give no thrust and no
@@ -84,7 +94,7 @@ template <Scalar T, class Models>
 void cut_engines(PhaseData<T, Models>& active) {
   active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
   active.rocket_thrust_sum = active.rocket_exit_area_sum = active.rocket_mass_flow = T(0);
-  active.air_breathing_count = 0;
+  active.air_breathing_count = active.tabulated_rocket_count = 0;
 }
 
 /// The counted engines' share of the flow; constant between events when it is 1 or all are rockets.
@@ -105,12 +115,15 @@ T counted_fraction(const PhaseData<T, Models>& active) {
   bool all = true;
   for (std::size_t e = 0; e < engines.size(); ++e) {
     all = all && counted[e];
-    if (const auto* rocket = model_if<RocketEngine<T>>(engines[e])) {
+    const auto* rocket = model_if<RocketEngine<T>>(engines[e]);
+    if (rocket && !rocket->tabulated()) {
       total += rocket->mass_flow(T(1));
       if (counted[e]) share += rocket->mass_flow(T(1));
     } else if (!std::all_of(counted.begin(), counted.end(), [](bool c) { return c; })) {
-      throw InputError("the propellant accounting counts only some engines of a stage with air-breathing engines",
-                       "count all engines, or only rocket engines in a stage without turbojets and ramjets");
+      throw InputError(
+          "the propellant accounting counts only some engines of a stage with air-breathing engines "
+          "or tabulated rockets, whose share of the flow changes",
+          "count all engines, or only rocket engines in a stage of constant-performance rockets");
     }
   }
   if (all || total == T(0)) return T(1);
@@ -238,6 +251,10 @@ DictionaryReads dictionary_reads(const PhaseData<T, Models>& active, bool guided
   if (guided) return {true, true, true, true, true, false, true};
   DictionaryReads reads;
   if (active.throttle) add_read(reads, active.throttle->argument);
+  for (std::size_t i = 0; i < active.tabulated_rocket_count; ++i) {
+    for (const auto field : {active.tabulated_rockets[i].thrust_argument, active.tabulated_rockets[i].impulse_argument})
+      if (field) add_read(reads, field);
+  }
   for (const auto& channel : active.channel) {
     add_read(reads, channel.argument);
     for (const auto field : channel.feedback)
