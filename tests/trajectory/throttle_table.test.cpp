@@ -37,6 +37,15 @@ post::PhaseInput<> burn(const post::ThrottleTable<double>& throttle, double dura
           .end = {"time_since_event", duration}};
 }
 
+/// `phase` on DOPRI5 at a relative tolerance of 1e-12.
+post::PhaseInput<> on_tight_dopri5(post::PhaseInput<> phase) {
+  post::StepControl tight;
+  tight.relative_tolerance = 1e-12;
+  tight.absolute_tolerance = 1e-9;
+  phase.integrator = post::AdaptiveIntegration<post::DormandPrince54>{tight};
+  return phase;
+}
+
 post::ThrottleTable<double> in_time(std::vector<double> t, std::vector<double> throttle) {
   return {post::Table<1>(std::move(t), std::move(throttle)), "time_since_event"};
 }
@@ -58,11 +67,7 @@ TEST_CASE("a throttle falling linearly burns the table's integral, on fixed and 
   const double mass = kStart - kFlow * 62.5;
   auto fixed = burn(table, 100.0);
   fixed.step = 0.5;
-  auto adaptive = fixed;
-  post::StepControl tight;
-  tight.relative_tolerance = 1e-12;
-  tight.absolute_tolerance = 1e-9;
-  adaptive.integrator = post::AdaptiveIntegration<post::DormandPrince54>{tight};
+  const auto adaptive = on_tight_dopri5(fixed);
   for (const auto& phase : {fixed, adaptive}) {
     const auto f = simulator().run({phase}).final.variables;
     CAPTURE(phase.integrator.has_value());  // the adaptive run
@@ -116,11 +121,7 @@ TEST_CASE("a thrust trace burns its integral, and the speed is the rocket equati
   // the adaptive steps end at the trace's breakpoint.
   const double mass = kStart - (65.0e6 + 20.0e6) / kExhaust;
   auto fixed = rockets_burn({traced_rocket(), post::RocketEngine<>{0.2e6, 300.0}}, 100.0);
-  auto adaptive = fixed;
-  post::StepControl tight;
-  tight.relative_tolerance = 1e-12;
-  tight.absolute_tolerance = 1e-9;
-  adaptive.integrator = post::AdaptiveIntegration<post::DormandPrince54>{tight};
+  const auto adaptive = on_tight_dopri5(fixed);
   for (const auto& phase : {fixed, adaptive}) {
     const auto result = simulator().run({phase});
     const auto& f = result.final.variables;
