@@ -5,6 +5,7 @@
 
 #include "post/dynamics/attitude.hpp"
 #include "post/dynamics/attitude_frames.hpp"
+#include "post/dynamics/body_pointing.hpp"
 #include "post/dynamics/concepts.hpp"
 #include "post/dynamics/flight_environment.hpp"
 #include "post/dynamics/flight_path_rates.hpp"

@@ -128,6 +128,8 @@ struct ConicVariables;
 template <Scalar T = double>
 struct SkyVariables;
 template <Scalar T = double>
+struct PointingVariables;
+template <Scalar T = double>
 struct OrbitVariables;
 template <Scalar T = double>
 struct VelocityLossVariables;

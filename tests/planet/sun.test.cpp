@@ -1,6 +1,6 @@
 // The Sun and the planet's shadow (seed Table 10): the Sun's position and the sidereal time
 // against Vallado's examples, the shadow function's sunlight, umbra and penumbra, and an eclipse's
-// entry as an event at the time the geometry gives.
+// entry as an event at the time the geometry gives, the Sun's cone angle from the body axes there.
 
 #include <post/planet/presets.hpp>
 #include <post/planet/sidereal_time.hpp>
@@ -69,8 +69,13 @@ TEST_CASE("an eclipse's entry is an event where the Sun's centre meets the plane
   site.julian_date = jd;
   site.elements = post::ConicElements<double>{r, 0.0, 0.0, 0.0, 0.0, u0};
   const post::test::PointMassVacuumSimulator sim(earth, post::NoAtmosphere<>(), site, post::PointMassGravity<>{mu});
-  const std::vector<post::PhaseInput<>> to_shadow{
-      {.name = "day", .stage = post::Stage<>{1000.0, 0.0, {}}, .step = 5.0, .end = {"shadow_function", 0.5}}};
+  // The nose held up the local vertical (relative pitch 90 deg).
+  const std::vector<post::PhaseInput<>> to_shadow{{.name = "day",
+                                                   .stage = post::Stage<>{1000.0, 0.0, {}},
+                                                   .attitude = post::AttitudeAngles::relative_euler,
+                                                   .pitch = post::SteeringPolynomial<>{kPi / 2.0, {}},
+                                                   .step = 5.0,
+                                                   .end = {"shadow_function", 0.5}}};
   const auto flown = sim.run(to_shadow);
   // The limb condition on the exact circular motion, by bisection over the second quarter orbit.
   const auto limb = [&](double t) {
@@ -83,6 +88,9 @@ TEST_CASE("an eclipse's entry is an event where the Sun's centre meets the plane
     (limb(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
   CHECK(flown.final.variables.time == doctest::Approx(0.5 * (lo + hi)).epsilon(2e-5));
   CHECK(flown.samples.front().variables.shadow_function == 1.0);
+  // On the limb the Sun is asin(R / r) from the nadir: its cone angle from the nose up (to the
+  // event's 2e-5 of the time, 5e-5 rad).
+  CHECK(std::abs(flown.final.variables.sun_cone_angle - (kPi - std::asin(R / r))) < 1e-4);
   // The date sets the hour angle; giving both is refused.
   CHECK(flown.final.variables.greenwich_hour_angle ==
         doctest::Approx(std::fmod(gha + earth.rotation_rate * flown.final.variables.time, 2.0 * kPi)).epsilon(1e-12));

@@ -14,10 +14,11 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   constexpr auto kAfter = hana::keys(post::VariablesAfterAttitude<>{});
   constexpr auto kConic = hana::keys(post::ConicVariables<>{});
   constexpr auto kSky = hana::keys(post::SkyVariables<>{});
+  constexpr auto kPointing = hana::keys(post::PointingVariables<>{});
   constexpr auto kLosses = hana::keys(post::VelocityLossVariables<>{});
   static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value +
                     decltype(hana::size(kConic))::value + decltype(hana::size(kSky))::value +
-                    decltype(hana::size(kLosses))::value ==
+                    decltype(hana::size(kPointing))::value + decltype(hana::size(kLosses))::value ==
                 post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
   const auto check = [&](auto key, bool before_attitude, bool orbit, bool loss = false) {
@@ -32,6 +33,7 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   hana::for_each(kAfter, [&](auto key) { check(key, false, false); });
   hana::for_each(kConic, [&](auto key) { check(key, true, true); });
   hana::for_each(kSky, [&](auto key) { check(key, true, true); });
+  hana::for_each(kPointing, [&](auto key) { check(key, false, true); });
   hana::for_each(kLosses, [&](auto key) { check(key, true, false, true); });
 }
 

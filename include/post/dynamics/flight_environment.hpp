@@ -16,6 +16,7 @@
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
 #include "post/dynamics/attitude_frames.hpp"
+#include "post/dynamics/body_pointing.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/dynamics/orbit_variables.hpp"
 #include "post/dynamics/range_reference.hpp"
@@ -104,6 +105,28 @@ class FlightEnvironment {
     const T at_start =
         site_.julian_date ? greenwich_mean_sidereal_time(*site_.julian_date) : site_.greenwich_hour_angle;
     return at_start - planet_.rotation_rate * site_.time;
+  }
+
+  /// \brief Fills into `f` the cone and clock angles of the Sun and of the tracking station in
+  /// the body axes `C_body_eci` at time `t` (s) and position `r` (m, ECI) where the phase
+  /// computes the orbit variables (`active`, as `variables_before_attitude` with `all`); NaN
+  /// without a date or a station.
+  template <class Data>
+  void pointing_variables(const Data& active, const T& t, const Vector3<Eci, T>& r,
+                          const Rotation<Body, Eci, T>& C_body_eci, FlightVariables<T>& f) const {
+    if (!(active.reads.orbit || active.records_orbit)) return;
+    const T nan = T(std::numeric_limits<double>::quiet_NaN());
+    ConeClock<T> sun{nan, nan}, station{nan, nan};
+    if (site_.julian_date) sun = cone_clock(Vector3<Body, T>(C_body_eci * Vector3<Eci, T>(sun_position_eci(t) - r)));
+    if (site_.tracking_station) {
+      const Vector3<Eci, T> at =
+          ecr_from_eci(planet_, t).inverse_times(station_position(*site_.tracking_station, ellipsoid_));
+      station = cone_clock(Vector3<Body, T>(C_body_eci * Vector3<Eci, T>(at - r)));
+    }
+    f.sun_cone_angle = sun.cone;
+    f.sun_clock_angle = sun.clock;
+    f.station_cone_angle = station.cone;
+    f.station_clock_angle = station.clock;
   }
 
   /// \brief Fills into `f` the dictionary's variables that do not depend on the attitude, at
@@ -227,12 +250,14 @@ class FlightEnvironment {
       const Rotation<Ecr, Eci, T> C = ecr_from_eci(planet_, t);
       seen = track(*site_.tracking_station, ellipsoid_, Vector3<Ecr, T>(C * r), Vector3<Ecr, T>(C * v_relative));
     } else {
-      seen.elevation = seen.azimuth = seen.range = seen.range_rate = T(std::numeric_limits<double>::quiet_NaN());
+      seen.elevation = seen.azimuth = seen.range = seen.range_rate = seen.space_loss =
+          T(std::numeric_limits<double>::quiet_NaN());
     }
     f.station_elevation = seen.elevation;
     f.station_azimuth = seen.azimuth;
     f.station_range = seen.range;
     f.station_range_rate = seen.range_rate;
+    f.station_space_loss = seen.space_loss;
   }
 
   /// The velocity relative to the air in ECI, `V_A = V_I - Omega_p x r - V_W` (seed eq. 4 and the

@@ -183,6 +183,7 @@ class RigidBody6 {
       known.roll = euler.first;
       known.yaw = euler.second;
       known.pitch = euler.third;
+      environment_.pointing_variables(active, t, x.position, C_body_eci, known);
     }
     const TranslationalRates<T> rates =
         assemble_forces(environment_, active, x, v_air, C_body_eci, std::optional<T>(), known, Full);

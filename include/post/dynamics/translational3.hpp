@@ -203,6 +203,7 @@ class Translational3 {
     known.pitch = pitch;
     known.yaw = yaw;
     known.roll = roll;
+    if (Full) environment_.pointing_variables(active, t, x.position, C_body_eci, known);
     const TranslationalRates<T> rates =
         assemble_forces(environment_, active, x, v_air, C_body_eci, throttle_given, known, Full);
     const bool heats = kHeating && active.heats;

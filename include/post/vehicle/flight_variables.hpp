@@ -137,13 +137,25 @@ struct SkyVariables {
                            (T, station_azimuth),          // rad, from the station, clockwise from north
                            (T, station_range),            // m, from the station
                            (T, station_range_rate),       // m/s, from the station, positive receding
+                           (T, station_space_loss),       // dB, 20 log10(4 pi range f / c) at the station's frequency
                            (T, shadow_function));         // -, the Sun's disk seen: 1 lit, 0 in the umbra
+};
+
+/// \brief Where the Sun and the tracking station lie in the body axes (seed Table 10;
+/// dynamics/body_pointing.hpp): cone angles from +x_B, clock angles about it from +z_B toward
+/// +y_B. They follow from the attitude; NaN without a date or a station.
+template <Scalar T>
+struct PointingVariables {
+  BOOST_HANA_DEFINE_STRUCT(PointingVariables, (T, sun_cone_angle),  // rad, [0, pi]
+                           (T, sun_clock_angle),                    // rad, [0, 2 pi)
+                           (T, station_cone_angle),                 // rad, of the line of sight to the station
+                           (T, station_clock_angle));               // rad
 };
 
 /// \brief The variables computed on demand (dynamics/orbit_variables.hpp): at the samples and
 /// where a phase reads one.
 template <Scalar T>
-struct OrbitVariables : ConicVariables<T>, SkyVariables<T> {};
+struct OrbitVariables : ConicVariables<T>, SkyVariables<T>, PointingVariables<T> {};
 
 /// \brief The velocity losses of seed Table 10 (vehicle/velocity_losses.hpp), m/s: integrated
 /// with the state where the model set lists `IntegratedOutputs<VelocityLosses>`, else NaN.
@@ -189,7 +201,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 99> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 104> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"reorientation_time_left", "", Dimension::time, &FlightVariables<T>::reorientation_time_left},
@@ -281,7 +293,12 @@ inline constexpr std::array<FlightVariableInfo<T>, 99> kFlightVariableInfo{{
     {"station_azimuth", "", Dimension::angle, &FlightVariables<T>::station_azimuth, true, true},
     {"station_range", "", Dimension::length, &FlightVariables<T>::station_range, true, true},
     {"station_range_rate", "", Dimension::speed, &FlightVariables<T>::station_range_rate, true, true},
+    {"station_space_loss", "", Dimension::dimensionless, &FlightVariables<T>::station_space_loss, true, true},
     {"shadow_function", "", Dimension::dimensionless, &FlightVariables<T>::shadow_function, true, true},
+    {"sun_cone_angle", "", Dimension::angle, &FlightVariables<T>::sun_cone_angle, false, true},
+    {"sun_clock_angle", "", Dimension::angle, &FlightVariables<T>::sun_clock_angle, false, true},
+    {"station_cone_angle", "", Dimension::angle, &FlightVariables<T>::station_cone_angle, false, true},
+    {"station_clock_angle", "", Dimension::angle, &FlightVariables<T>::station_clock_angle, false, true},
     {"ideal_velocity", "", Dimension::speed, &FlightVariables<T>::ideal_velocity, true, false, true},
     {"pressure_loss", "", Dimension::speed, &FlightVariables<T>::pressure_loss, true, false, true},
     {"thrust_vector_loss", "", Dimension::speed, &FlightVariables<T>::thrust_vector_loss, true, false, true},
