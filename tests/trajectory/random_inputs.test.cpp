@@ -70,7 +70,7 @@ post::Table<1> steering_table(Draw& d) {
 
 template <class Law>
 Law steering_law(Draw& d) {
-  switch (d.below(4)) {
+  switch (d.below(5)) {
     case 0:
       return post::SteeringPolynomial<>{
           std::nullopt,
@@ -80,18 +80,35 @@ Law steering_law(Draw& d) {
       return post::SteeringToEvent<>{d.value("target", -1.5, 1.5, {kNaN, kInf})};
     case 2:
       return post::SteeringTable<>{steering_table(d), d.name("table_variable", {"time_since_event", "mach"})};
+    case 3:
+      return post::SteeringAtRate<>{d.value("turn_target", -1.5, 1.5, {kInf}),
+                                    d.value("turn_rate", 1e-3, 0.1, {0.0, -0.01, kNaN})};
     default:
       return post::SteeringPolynomial<>{d.value("c0", -1.5, 1.5, {kNaN}), {0.0, 0.0, 0.0}, "time_since_event"};
   }
+}
+
+/// A rocket's thrust or Isp table in time or altitude over [lo, hi] (or with a bad value, or in
+/// a variable that follows from the attitude).
+post::PerformanceTable<> performance_table(Draw& d, const char* what, double lo, double hi, double bad) {
+  const std::string name(what);
+  return {post::Table<1>({0.0, 100.0}, {d.value((name + "_table_0").c_str(), lo, hi, {bad, kNaN}),
+                                        d.value((name + "_table_1").c_str(), lo, hi, {})}),
+          d.name((name + "_table_variable").c_str(), d.chance(0.1)
+                                                         ? std::vector<std::string>{"angle_of_attack"}
+                                                         : std::vector<std::string>{"time_since_event", "altitude"})};
 }
 
 std::vector<post::Engine<>> engines(Draw& d) {
   std::vector<post::Engine<>> list;
   const std::size_t n = d.chance(0.02) ? 16 : d.below(4);
   for (std::size_t i = 0; i < n; ++i) {
-    list.push_back(post::RocketEngine<>{
+    post::RocketEngine<> rocket{
         d.value("thrust", 0.0, 3.0e6, {-1.0e5, kNaN, kInf}), d.value("isp", 150.0, 460.0, {0.0, -300.0, kNaN}),
-        d.value("exit_area", 0.0, 5.0, {-1.0, kNaN}), d.value("incidence", -0.1, 0.1, {kNaN}), 0.0});
+        d.value("exit_area", 0.0, 5.0, {-1.0, kNaN}), d.value("incidence", -0.1, 0.1, {kNaN}), 0.0};
+    if (d.chance(0.03)) rocket.vacuum_thrust_table = performance_table(d, "thrust", 0.0, 3.0e6, -1.0e5);
+    if (d.chance(0.03)) rocket.specific_impulse_table = performance_table(d, "isp", 150.0, 460.0, 0.0);
+    list.push_back(rocket);
   }
   return list;
 }
@@ -161,6 +178,15 @@ std::vector<post::PhaseInput<double, Models>> phases(Draw& d, bool in_air) {
     if (d.chance(0.4)) p.integrator = integrator(d);
     if (d.chance(0.7)) p.step = d.value("step", 0.05, 5.0, {0.0, -1.0, 1e-300, kNaN, kInf});
     if (d.chance(0.1)) p.jettison_mass = d.value("jettison", 0.0, 500.0, {-1.0, 1.0e7, kNaN});
+    if (d.chance(0.03)) p.propellant_jettison = d.value("propellant_jettison", 0.0, 1.0e4, {-1.0, 1.0e7, kNaN});
+    if (d.chance(0.05)) p.payload_mass = d.value("payload", 0.0, 5.0e3, {-1.0, kNaN});
+    if (d.chance(0.03)) {
+      p.throttle = post::ThrottleTable<double>{
+          post::Table<1>({0.0, 50.0},
+                         {d.value("throttle_0", 0.0, 1.0, {1.5, kNaN}), d.value("throttle_1", 0.0, 1.0, {-0.5})}),
+          d.name("throttle_variable", d.chance(0.1) ? std::vector<std::string>{"throttle"}
+                                                    : std::vector<std::string>{"time_since_event", "mach"})};
+    }
     if (d.chance(0.1)) p.max_acceleration = d.value("max_acceleration", 5.0, 60.0, {kNaN});
     if (d.chance(0.05)) {
       post::ImpulsiveBurn<> burn{.specific_impulse = d.value("impulse_isp", 0.0, 450.0, {-1.0, kNaN}),
@@ -224,9 +250,9 @@ post::LaunchSite<> site(Draw& d) {
   if (d.chance(0.05)) s.julian_date = d.value("julian_date", 2.4e6, 2.5e6, {kNaN, kInf});
   if (d.chance(0.05)) {
     // A tracking station, or one below the surface, beyond a pole or not there at all.
-    s.tracking_station = post::TrackingStation<double>{d.value("station_latitude", -1.5, 1.5, {2.0, kNaN}),
-                                                       d.value("station_longitude", -3.0, 3.0, {kInf}),
-                                                       d.value("station_height", 0.0, 3.0e3, {-5.0, kNaN})};
+    s.tracking_station = post::TrackingStation<double>{
+        d.value("station_latitude", -1.5, 1.5, {2.0, kNaN}), d.value("station_longitude", -3.0, 3.0, {kInf}),
+        d.value("station_height", 0.0, 3.0e3, {-5.0, kNaN}), d.value("station_frequency", 0.0, 1.0e10, {-1.0, kInf})};
   }
   return s;
 }
@@ -245,14 +271,19 @@ post::SimulationOptions options(Draw& d) {
   return o;
 }
 
-/// The total vacuum thrust of the largest engine list in `phases`, N.
+/// The total vacuum thrust of the largest engine list in `phases` (a thrust table's largest
+/// value), N.
 template <class Phases>
 double largest_thrust(const Phases& phases) {
   double largest = 0.0;
   const auto total = [&](const auto& list) {
     double sum = 0.0;
-    for (const auto& engine : list)
-      sum += std::abs(std::get<post::RocketEngine<>>(engine).vacuum_thrust);
+    for (const auto& engine : list) {
+      const auto& rocket = std::get<post::RocketEngine<>>(engine);
+      const auto& table = rocket.vacuum_thrust_table;
+      sum += table ? *std::max_element(table->table.values().begin(), table->table.values().end())
+                   : std::abs(rocket.vacuum_thrust);
+    }
     largest = std::max(largest, sum);
   };
   for (const auto& p : phases) {
@@ -287,7 +318,8 @@ void check_physics(const Result& result, const Phases& phases, const post::Simul
     CHECK(v.propellant_mass >= -tolerance);
     // (The bound drawn, or the default, the surface: never below 1 km underground.)
     CHECK(v.altitude >= std::max(o.min_altitude, -1.0e3) - tolerance);
-    CHECK(v.altitude <= o.max_altitude + tolerance);
+    // (At a bound of thousands of km the altitude carries the radius's rounding, 1e-12 of it.)
+    CHECK(v.altitude <= o.max_altitude * (1.0 + 1e-12) + tolerance);
     CHECK(v.time <= o.max_time);
     lightest = std::min(lightest, v.mass);
     fastest = std::max(fastest, v.inertial_speed);

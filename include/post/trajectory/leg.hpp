@@ -153,31 +153,53 @@ std::optional<LegEnd> finish_step(Leg& leg, const typename Leg::T& h, std::optio
     State at;
   } first;
   const T t = leg.t;
+  const T tolerance = T(leg.options.event_tolerance);
+  // Whether criterion `c` changes sign from its distance `g0` at the step's start to `g1`.
+  const auto crosses = [](const Crossing<T>& c, const T& g0, const T& g1) {
+    return (g1 == T(0) || (g0 < T(0)) != (g1 < T(0))) && !(c.angle && !(abs(g1 - g0) < T(std::numbers::pi)));
+  };
+  // The crossing of criterion `i` within the first `into` of the step, the distance there `g1`.
+  const auto locate = [&](std::size_t i, const T& g1, const State& at_into, T& into) {
+    const Crossing<T>& c = leg.criteria[i];
+    const auto distance = [&](const T& c_into, const State& state) {
+      return criterion_distance(leg.variables(T(t + c_into), state).*c.field, c.target, c.angle);
+    };
+    return find_event(state_at, distance, c.distance, at_into, g1, tolerance, into);
+  };
   for (std::size_t i = 0; i < leg.criteria.size(); ++i) {
     Crossing<T>& c = leg.criteria[i];
-    const T g0 = c.distance;
-    T g1 = criterion_distance(end_sample.variables.*c.field, c.target, c.angle);
-    c.distance = g1;
+    const T g1 = criterion_distance(end_sample.variables.*c.field, c.target, c.angle);
     if (isnan(g1)) {
       throw DomainError("the event criterion " + std::string(flight_variable_name(c.field)) + " became NaN",
                         "check the state and the criterion");
     }
+    if (std::exchange(c.departing, false)) continue;  // at its own event: not watched across this step
     T event_h = h;
     State at = next;
-    const bool departing = std::exchange(c.departing, false);
-    if (landing == i) {
-      c.distance = T(0);
-    } else if (departing || is_time(c.field) || !(g1 == T(0) || (g0 < T(0)) != (g1 < T(0))) ||
-               (c.angle && !(abs(g1 - g0) < T(std::numbers::pi)))) {
-      continue;
-    } else {
-      const auto distance = [&](const T& into, const State& state) {
-        return criterion_distance(leg.variables(T(t + into), state).*c.field, c.target, c.angle);
-      };
-      at = find_event(state_at, distance, g0, next, g1, T(leg.options.event_tolerance), event_h);
+    if (landing != i) {
+      if (is_time(c.field) || !crosses(c, c.distance, g1)) continue;
+      at = locate(i, g1, next, event_h);
     }
     if (event_h < first.h) first = {i, event_h, at};
   }
+  // A criterion that crossed and crossed back within the step shows no sign change at its end,
+  // but it stands crossed at an event found inside that excursion: there it came first.
+  if (first.which) {
+    const auto found = first;
+    const FlightVariables<T> at_event = leg.variables(T(t + found.h), found.at);
+    for (std::size_t i = 0; i < leg.criteria.size(); ++i) {
+      const Crossing<T>& c = leg.criteria[i];
+      if (i == *found.which || is_time(c.field) || !(abs(c.distance) > tolerance)) continue;
+      const T g = criterion_distance(at_event.*c.field, c.target, c.angle);
+      if (g == T(0) || !crosses(c, c.distance, g)) continue;
+      T event_h = found.h;
+      const State at = locate(i, g, found.at, event_h);
+      if (event_h < first.h) first = {i, event_h, at};
+    }
+  }
+  for (Crossing<T>& c : leg.criteria)
+    c.distance = criterion_distance(end_sample.variables.*c.field, c.target, c.angle);
+  if (landing) leg.criteria[*landing].distance = T(0);
   if (first.which) end_sample = {leg.variables(leg.t + first.h, first.at), first.at};
   leg.t += first.which ? first.h : h;
   leg.x = first.which ? first.at : next;

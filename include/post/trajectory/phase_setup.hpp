@@ -97,7 +97,8 @@ void cut_engines(PhaseData<T, Models>& active) {
   active.air_breathing_count = active.tabulated_rocket_count = 0;
 }
 
-/// The counted engines' share of the flow; constant between events when it is 1 or all are rockets.
+/// The counted engines' share of the flow; constant between events when it is 1 or all are rockets
+/// of constant thrust and Isp.
 template <Scalar T, class Models>
 T counted_fraction(const PhaseData<T, Models>& active) {
   if (!active.propellant_engines) return T(1);
