@@ -1,5 +1,6 @@
 // Secondary, roving and repeating events (seed, "Events and phases") against analytic crossing
-// times of a vacuum burn, POST's ordering rules, and exact restarts across them.
+// times of a vacuum burn, POST's ordering rules, exact restarts across them, and a crossing that a
+// step hides (out and back within it) found where another event lies inside it.
 
 #include <post/planet/no_atmosphere.hpp>
 #include <post/trajectory.hpp>
@@ -193,4 +194,21 @@ TEST_CASE("unusable interrupts are rejected with the phase and the interrupt nam
   // An error in an interrupt's changes names the interrupt.
   phase.interrupts = {{"too much", post::EventKind::roving, "time", {3.0}, {.jettison_mass = 1.0e6}}};
   CHECK_THROWS_WITH_AS(sim.run({phase}), doctest::Contains("event too much (time = 3)"), post::InputError);
+}
+
+TEST_CASE("a criterion that crosses and crosses back within one step is found when the event found lies between") {
+  // Pitch 0.1 t - 0.001 t^2 rad rises through 2 at t = 50 - sqrt(500) s, peaks at 2.5 rad at
+  // 50 s and is back to 0 at the end of a 100 s step: no sign change of pitch - 2 across the
+  // step, but the phase's end (the mass at 50 s) lies inside the excursion, so the crossing
+  // comes first.
+  post::PhaseInput<> burn{.name = "burn",
+                          .stage = test_stage(),
+                          .pitch = post::SteeringPolynomial<>{0.0, {0.1, -0.001, 0.0}},
+                          .step = 100.0,
+                          .end = {"mass", kStartMass - 50.0 * kMassFlow}};
+  burn.interrupts.push_back({"turn", post::EventKind::roving, "pitch", {2.0}, {}});
+  const auto result = simulator().run({burn}, tight());
+  REQUIRE(names(result) == std::vector<std::string>{"turn"});
+  CHECK(result.events.front().before.variables.time == doctest::Approx(50.0 - std::sqrt(500.0)).epsilon(1e-9));
+  CHECK(result.final.variables.time == doctest::Approx(50.0).epsilon(1e-9));
 }
