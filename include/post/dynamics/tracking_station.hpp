@@ -74,12 +74,12 @@ TrackingData<T> track(const TrackingStation<T>& station, const Ellipsoid<T>& ell
                       const Vector3<Ecr, T>& v) {
   using std::atan2;
   using std::cos;
+  using std::log10;
   using std::sin;
   using std::sqrt;
   const T cl = cos(station.geodetic_latitude), sl = sin(station.geodetic_latitude);
   const T co = cos(station.longitude), so = sin(station.longitude);
   const Vector3<Ecr, T> up(cl * co, cl * so, sl), east(-so, co, T(0)), north(-sl * co, -sl * so, cl);
-  using std::log10;
   const Vector3<Ecr, T> rho = r - station_position(station, ellipsoid);
   const T range = rho.norm(), rise = dot(rho, up), ahead = dot(rho, north), across = dot(rho, east);
   constexpr double kSpeedOfLight = 299792458.0;  // m/s, exact (SI)
