@@ -12,13 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "english_units.hpp"
 #include "sample_ascent_case.hpp"
 
 namespace ascent_optimization {
 
-constexpr double kFoot = 0.3048;                         // m
-constexpr double kPoundMass = 0.45359237;                // kg
-constexpr double kPoundForce = kPoundMass * 9.80665;     // N
+using namespace example::english;
 const double kDegree = post::kRadiansPerDegree<double>;  // rad
 
 /// The phases whose pitch rates are controls.

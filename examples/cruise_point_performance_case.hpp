@@ -22,13 +22,11 @@
 #include <vector>
 
 #include "compiled_once.hpp"
+#include "english_units.hpp"
 
 namespace cruise_point_performance {
 
-constexpr double kFoot = 0.3048;                         // m
-constexpr double kPoundMass = 0.45359237;                // kg
-constexpr double kStandardGravity = 9.80665;             // m/s^2
-constexpr double kSquareFoot = kFoot * kFoot;            // m^2
+using namespace example::english;
 const double kDegree = post::kRadiansPerDegree<double>;  // rad
 
 /// Our choice: the ramjet's capture area, to which its thrust coefficient refers (T = C_T q A).

@@ -38,13 +38,11 @@
 #include <vector>
 
 #include "compiled_once.hpp"
+#include "english_units.hpp"
 
 namespace geostationary_decomposition {
 
-constexpr double kFoot = 0.3048;                         // m
-constexpr double kNauticalMile = 1852.0;                 // m
-constexpr double kPoundMass = 0.45359237;                // kg
-constexpr double kPoundForce = kPoundMass * 9.80665;     // N
+using namespace example::english;
 const double kDegree = post::kRadiansPerDegree<double>;  // rad
 
 // The deck's (Figure 38).

@@ -21,12 +21,13 @@
 #include <vector>
 
 #include "compiled_once.hpp"
+#include "english_units.hpp"
 
 namespace ssto_entry {
 
 const post::UnitSystem kEnglish = post::UnitSystem::english;
-const double kFoot = post::to_si(1.0, post::Dimension::length, kEnglish);                 // m
-const double kNauticalMile = 1852.0;                                                      // m
+const double kFoot = post::to_si(1.0, post::Dimension::length, kEnglish);  // m
+using example::english::kNauticalMile;
 const double kG0 = post::UnitConstants{}.standard_gravity;                                // m/s^2
 const double kDegree = post::kRadiansPerDegree<double>;                                   // rad
 const double kBtuPerFt2S = post::to_si(1.0, post::Dimension::heat_rate, kEnglish);        // W/m^2
