@@ -8,6 +8,10 @@
 //   evaluations with restarts, against 1 + sum_k (t_f - t_k)/(t_f - t_0) nominal trajectories
 //   (in evaluations: the nominal's per-phase counts), and COUNT gradient_full_rerun_evaluations.
 // - RATIO gradient_2_threads_vs_1: the wall time of a gradient on 2 threads over 1 (goal 0.6).
+// - COUNT example1_far_iterations, example1_far_trajectories, example1_near_post_iterations and
+//   example1_near_post_trajectories: the projected gradient on Example 1 from the far guess and
+//   from a start near POST's (limits: the counts measured when they were added; the goals of 15
+//   and 10 iterations are not met, docs/optimization.md).
 // --quick runs fewer rounds; --check makes a FAIL exit non-zero.
 
 #include <cmath>
@@ -228,9 +232,27 @@ void against_slsqp(post::bench::Report& report, const Problem& problem) {
 
 }  // namespace
 
+/// The projected gradient's iterations and trajectories on Example 1 from the far guess and from
+/// a start near POST's, each to the example's convergence test. The limits are today's counts,
+/// so that a change that costs more fails; issue 19's goals (15 and 10 iterations) are not met.
+void convergence_counts(post::bench::Report& report, const sample_ascent::Simulator& simulator) {
+  const std::pair<const char*, std::vector<double>> starts[] = {{"far", far_guess()}, {"near_post", near_post_guess()}};
+  for (const auto& [name, guess] : starts) {
+    const Problem problem(simulator, phases(), formulation(guess));
+    const post::SearchResult result = post::projected_gradient(problem, options());
+    const std::string prefix = std::string("example1_") + name;
+    std::printf("%s: %s at %.1f lb, P2 %.2g, CTHA %.4f deg\n", prefix.c_str(), post::to_string(result.status),
+                result.evaluation.objective / kPoundForce, result.p2, result.ctha_deg.value_or(0.0));
+    const bool far = name[0] == 'f';
+    report.count(prefix + "_iterations", static_cast<long>(result.iterations.size() - 1), far ? 21 : 19);
+    report.count(prefix + "_trajectories", static_cast<long>(result.trajectory_runs), far ? 263 : 213);
+  }
+}
+
 int main(int argc, char** argv) {
   post::bench::Report report(argc, argv);
   const auto simulator = sample_ascent::simulator();
+  convergence_counts(report, simulator);
   const Problem problem(simulator, phases(), formulation());
   restart_counts(report, problem);
   thread_ratio(report, problem);

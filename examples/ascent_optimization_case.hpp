@@ -40,6 +40,12 @@ inline std::vector<double> far_guess() {
   return {-0.4, -0.5, -0.2, -0.7, -0.3, -0.07, -0.1, -0.1, 4.0e6};
 }
 
+/// A start near POST's (seed Table 13: W_BO 308 000 lb, P2 4e7): POST's optimal pitch rates to two
+/// significant figures and the launch weight that burns out at 308 000 lb (P2 2.1e6 here).
+inline std::vector<double> near_post_guess() {
+  return {-0.40, -0.46, -0.17, -0.68, -0.29, -0.069, -0.13, -0.12, 4.031e6};
+}
+
 /// The $SEARCH block: controls (pitch rates in deg/s, launch mass in lb), the three burnout
 /// targets with the tolerances of seed eq. 38, and the burnout weight maximized.
 inline post::SearchFormulation formulation(const std::vector<double>& guess = far_guess()) {

@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
     if (!line.json)
       std::cout << "\nThe same mission whole: 9 constraints x 10 controls, the projected gradient over all\n\n";
     const Problem whole_problem(simulator, phases(), formulation(true), simulation_options());
-    post::SearchResult whole_result = example::optimize(whole_problem, options(), line.json ? nullptr : &print_whole);
+    post::SearchResult whole_result =
+        example::optimize(whole_problem, whole_options(), line.json ? nullptr : &print_whole);
     post::SimulationResult<> whole_flight = whole_problem.evaluate(whole_result.controls).result;
     const std::size_t whole_runs = whole_result.trajectory_runs;
     const Solved whole{std::move(whole_result), whole_runs, mission_of(whole_flight), std::move(whole_flight)};

@@ -337,6 +337,16 @@ inline post::SearchOptions options() {
   return options;
 }
 
+/// The whole problem's: the master's, with steps of at most 0.2 scaled units (2 deg of the burns'
+/// yaw). SP3's inclination has two roots about 0.16 deg of yaw apart (`targets`); a longer step
+/// from the guess crosses to the dearer one, and the search then converges there (2 790.28 lb with
+/// the default step of 1, measured).
+inline post::SearchOptions whole_options() {
+  post::SearchOptions options = geostationary_decomposition::options();
+  options.max_step = 0.2;
+  return options;
+}
+
 /// Room for the flight's hours.
 inline post::SimulationOptions simulation_options() {
   post::SimulationOptions options;

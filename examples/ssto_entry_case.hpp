@@ -359,8 +359,8 @@ inline post::SearchFormulation pull_out_search() {
 
 /// Run 2: maximize the time on the g-boundary (TIMRF1 at the departure, the deck's OPTVAR) over
 /// phi_1, phi_2, phi_3 and T_D, subject to the crossrange at 50 000 ft, within 5 nmi (DEPTL).
-/// Our choice: phi_1..3 <= 0 (the feedback laws' upper limit GNMX3T), as inequality targets on
-/// the bank angle where each leg ends; without them the search reverses the bank.
+/// Our choice: phi_1..3 <= 0 (the feedback laws' upper limit GNMX3T), as the controls' upper
+/// bounds; without them the search reverses the bank.
 inline post::SearchFormulation departure_search() {
   post::SearchFormulation search;
   const char* legs[3] = {"departure_1", "departure_2", "departure_3"};
@@ -369,7 +369,8 @@ inline post::SearchFormulation departure_search() {
                                .handle = post::control::SteeringTarget{legs[k], post::SteeringChannel::roll},
                                .initial = kDepartureBankDeg[k],
                                .perturbation = 0.001,
-                               .unit = kDegree});
+                               .unit = kDegree,
+                               .upper = 0.0});
   }
   search.controls.push_back({.name = "departure_time_s",
                              .handle = post::control::EndValue{"g_limit"},
@@ -377,13 +378,6 @@ inline post::SearchFormulation departure_search() {
                              .perturbation = 0.01});
   search.targets = {
       {.variable = "crossrange", .value = kCrossrangeNmi * kNauticalMile, .tolerance = 5.0 * kNauticalMile}};
-  for (const char* leg : {"departure_2", "departure_3", "departure_4"}) {
-    search.targets.push_back({.variable = "bank_angle",
-                              .at = {leg},
-                              .relation = post::Relation::at_most,
-                              .value = 0.0,
-                              .tolerance = 0.01 * kDegree});
-  }
   search.objective =
       post::Objective{.variable = "time_reference_1", .at = {"departure_1"}, .sense = post::Objective::Sense::maximize};
   return search;

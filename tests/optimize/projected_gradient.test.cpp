@@ -8,6 +8,8 @@
 #include <post/optimize/projected_gradient.hpp>
 
 #include <cmath>
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -93,6 +95,37 @@ TEST_CASE("HS71: an equality, an inequality and bounds, optimum f = 17.0140173")
   CHECK(std::abs(*result.ctha_deg - 90.0) < 1e-3);
 }
 
+TEST_CASE("HS71 with the bounds as control bounds: the same optimum, no run outside them, the bound shown") {
+  std::size_t outside = 0;
+  const auto hs71 = [&outside](const Vector& x) {
+    if ((x.array() < 1.0).any() || (x.array() > 5.0).any()) ++outside;
+    return post::Evaluation{x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2], vector({x.prod(), x.squaredNorm()})};
+  };
+  for (const bool symmetric : {true, false}) {
+    CAPTURE(symmetric);
+    outside = 0;
+    auto model = post::FunctionModel(hs71, vector({1.0, 5.0, 5.0, 1.0}),
+                                     {at_least("product", 25.0), equal("sum of squares", 40.0)})
+                     .with_bounds(Vector::Constant(4, 1.0), Vector::Constant(4, 5.0))
+                     .with_perturbations(Vector::Constant(4, 1e-6));
+    const auto result = symmetric ? post::projected_gradient<post::SymmetricDifference>(model, tight())
+                                  : post::projected_gradient(model, tight());
+    CHECK(result.status == post::SearchStatus::converged);
+    CHECK(std::abs(result.evaluation.objective - 17.0140173) < 1e-5);
+    CHECK((result.controls - vector({1.0, 4.7429994, 3.8211503, 1.3794082})).lpNorm<Eigen::Infinity>() < 1e-3);
+    CHECK(result.iterations.back().at_bound == std::vector<std::size_t>{0});
+    CHECK(outside == 0);
+  }
+}
+
+TEST_CASE("a start outside a control's bounds, or crossed bounds, are refused naming the control") {
+  const auto f = [](const Vector& x) { return post::Evaluation{x.squaredNorm(), Vector(0)}; };
+  auto model = post::FunctionModel(f, vector({0.0, 3.0}), {}).with_bounds(vector({-1.0, -1.0}), vector({1.0, 1.0}));
+  CHECK_THROWS_WITH_AS(post::projected_gradient(model), doctest::Contains("control 2 starts at 3"), post::InputError);
+  model.with_bounds(vector({-1.0, 1.0}), vector({1.0, -1.0}));
+  CHECK_THROWS_WITH_AS(post::newton_raphson(model), doctest::Contains("bounds [1, -1]"), post::InputError);
+}
+
 TEST_CASE("HS35: inequalities only, from an interior start, optimum (4/3, 7/9, 4/9)") {
   const auto hs35 = [](const Vector& x) {
     const double f = 9.0 - 8.0 * x[0] - 6.0 * x[1] - 4.0 * x[2] + 2.0 * x[0] * x[0] + 2.0 * x[1] * x[1] + x[2] * x[2] +
@@ -147,13 +180,35 @@ TEST_CASE("Newton-Raphson converges quadratically on a smooth square system") {
   CHECK(quadratic);
 }
 
-TEST_CASE("a control that moves nothing is named, and the search stops at the best point") {
+TEST_CASE("a control that moves nothing is frozen with a warning naming it; with none that moves, no_effect") {
   const auto f = [](const Vector& x) { return post::Evaluation{std::pow(x[0] - 2.0, 2), Vector(0)}; };
   const post::FunctionModel model(f, vector({0.0, 1.0}), {});
   const auto result = post::projected_gradient(model, tight());
-  CHECK(result.status == post::SearchStatus::no_effect);
-  CHECK(result.message.find("control 2") != std::string::npos);
-  CHECK(result.controls == vector({0.0, 1.0}));
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.controls[0] - 2.0) < 1e-4);
+  CHECK(result.controls[1] == 1.0);
+  REQUIRE(result.warnings.size() == 1);
+  CHECK(result.warnings[0].find("control 2") != std::string::npos);
+  CHECK(result.warnings[0].find("iteration 1") != std::string::npos);
+  CHECK(result.iterations.back().frozen == std::vector<std::size_t>{1});
+
+  const auto flat = [](const Vector&) { return post::Evaluation{1.0, Vector(0)}; };
+  const post::FunctionModel nothing(flat, vector({0.0, 1.0}), {});
+  const auto stopped = post::projected_gradient(nothing, tight());
+  CHECK(stopped.status == post::SearchStatus::no_effect);
+  CHECK(stopped.controls == vector({0.0, 1.0}));
+}
+
+TEST_CASE("constraint steps that each remove less than 1 % of P2 end the search with no_progress") {
+  // y = 1 + 1e-6 atan(u) cannot reach 0: every Newton step is cut to the step limit and lowers P2
+  // by a few parts in a million.
+  const auto f = [](const Vector& x) { return post::Evaluation{0.0, vector({1.0 + 1e-6 * std::atan(x[0])})}; };
+  const post::FunctionModel model(f, vector({0.0}), {equal("y", 0.0, 1e-3)});
+  for (const auto& result : {post::newton_raphson(model, tight()), post::projected_gradient(model, tight())}) {
+    CHECK(result.status == post::SearchStatus::no_progress);
+    CHECK(result.message.find("less than 1 % of P2") != std::string::npos);
+    CHECK(result.iterations.size() == 4);  // the start and three stalled steps
+  }
 }
 
 TEST_CASE("a trial that gives NaN is stepped around; a NaN start is refused with a clear error") {

@@ -89,7 +89,11 @@ TEST_CASE("Example 1 converges from a far guess to POST's optimum, identically o
   // optimum lies a little above: measured 310 510 lb, +0.07 %.
   const double burnout_lb = result.evaluation.objective / kPoundForce;
   CHECK(burnout_lb == doctest::Approx(310300.0).epsilon(1.5e-3));
-  CHECK(result.iterations.size() < 50);
+  // Optimization steps judged after their correction, and no constraint step after one that
+  // stays feasible: 21 iterations and 263 trajectories (32 and 340 with a constraint step after
+  // every optimization step, as the seed's Figure 20 draws it).
+  CHECK(result.iterations.size() <= 22);
+  CHECK(result.trajectory_runs < 300);
   const auto parallel = post::projected_gradient(problem, options(2));
   CHECK(parallel.controls == result.controls);
   CHECK(parallel.iterations.size() == result.iterations.size());
@@ -168,6 +172,32 @@ TEST_CASE("the payload (WPLD) as a control: the largest that reaches a speed is 
   auto flown = phases;
   flown.front().payload_mass = result.controls[0];
   CHECK(sim.run(flown).final.variables.payload_weight == doctest::Approx(9.80665 * payload).epsilon(1e-9));
+}
+
+TEST_CASE("a control bound short of the solution holds the payload there: never flown beyond it") {
+  const post::Planet<> free_space{"free space", 6.4e6, 6.4e6, 1.0, 0, 0, 0, 0};
+  const post::test::VacuumSimulator sim(free_space, post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 1.0e6, 0.5});
+  const std::vector<post::PhaseInput<>> phases{
+      {.name = "burn",
+       .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0}}},
+       .payload_mass = 5000.0,
+       .end = {"time_since_event", 200.0}}};
+  // The payload that slows the burn to 3 km/s is 12 573 kg (the rocket equation); the bound allows 5 500.
+  const post::SearchFormulation search{.controls = {{.name = "payload",
+                                                     .handle = post::control::Payload{"burn"},
+                                                     .initial = 5000.0,
+                                                     .perturbation = 1.0,
+                                                     .upper = 5500.0}},
+                                       .targets = {{.variable = "inertial_speed", .value = 3000.0, .tolerance = 1e-3}}};
+  const post::TrajectoryProblem problem(sim, phases, search);
+  post::SearchOptions options;
+  options.trace = true;
+  const auto result = post::newton_raphson(problem, options);
+  CHECK(result.status == post::SearchStatus::no_progress);
+  CHECK(result.controls[0] == 5500.0);
+  CHECK(result.iterations.back().at_bound == std::vector<std::size_t>{0});
+  for (const post::TraceEntry& entry : result.trace)
+    CHECK(entry.controls[0] <= 5500.0);
 }
 
 TEST_CASE("a reorientation's target as a control: the attitude it holds once arrived") {

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -81,6 +82,8 @@ class SubproblemModel {
     return Eigen::VectorXd(full_.perturbations())(indices(subproblem_.controls));
   }
   Eigen::VectorXd scales() const { return Eigen::VectorXd(full_.scales())(indices(subproblem_.controls)); }
+  Eigen::VectorXd lower_bounds() const { return control_bounds(full_).lower(indices(subproblem_.controls)); }
+  Eigen::VectorXd upper_bounds() const { return control_bounds(full_).upper(indices(subproblem_.controls)); }
   double objective_weight() const { return 0.0; }
   const std::vector<ConstraintSpec>& constraints() const { return constraints_; }
 
@@ -216,6 +219,9 @@ class Decomposition {
       return c.scale ? *c.scale : (s != 0.0 ? std::abs(s) : 1000.0 * std::abs(c.perturbation));
     });
   }
+  /// A master control that is a control of the full problem has its bounds; a target value none.
+  Eigen::VectorXd lower_bounds() const { return bound_column(control_bounds(full_).lower, -1.0); }
+  Eigen::VectorXd upper_bounds() const { return bound_column(control_bounds(full_).upper, 1.0); }
   double objective_weight() const { return full_.objective_weight(); }
   const std::vector<ConstraintSpec>& constraints() const { return master_constraints_; }
   const DecompositionFormulation& formulation() const { return formulation_; }
@@ -331,6 +337,12 @@ class Decomposition {
     for (std::size_t j = 0; j < formulation_.master.size(); ++j)
       v[static_cast<Eigen::Index>(j)] = f(formulation_.master[j]);
     return v;
+  }
+  Eigen::VectorXd bound_column(const Eigen::VectorXd& full_bounds, double side) const {
+    return column([&](const MasterControl& c) {
+      return c.kind == MasterControl::Kind::control ? full_bounds[static_cast<Eigen::Index>(c.index)]
+                                                    : side * std::numeric_limits<double>::infinity();
+    });
   }
 
   const Full& full_;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,7 +34,9 @@ class FunctionModel {
         constraints_(std::move(constraints)),
         weight_(objective_weight),
         perturbations_(Eigen::VectorXd::Constant(initial_.size(), 1e-7)),
-        scales_(Eigen::VectorXd::Ones(initial_.size())) {
+        scales_(Eigen::VectorXd::Ones(initial_.size())),
+        lower_(Eigen::VectorXd::Constant(initial_.size(), -std::numeric_limits<double>::infinity())),
+        upper_(Eigen::VectorXd::Constant(initial_.size(), std::numeric_limits<double>::infinity())) {
     if (initial_.size() == 0 || !initial_.allFinite()) {
       throw InputError("the function model has " + std::to_string(initial_.size()) +
                            " controls, or an initial value that is not finite",
@@ -52,11 +55,24 @@ class FunctionModel {
     return *this;
   }
 
+  /// Simple bounds on the controls (infinite for none; the searches check them against the start).
+  FunctionModel& with_bounds(Eigen::VectorXd lower, Eigen::VectorXd upper) {
+    if (lower.size() != initial_.size() || upper.size() != initial_.size() || lower.hasNaN() || upper.hasNaN()) {
+      throw InputError("the function model's bounds are not one lower and one upper value per control",
+                       "give " + std::to_string(initial_.size()) + " of each (infinite for none)");
+    }
+    lower_ = std::move(lower);
+    upper_ = std::move(upper);
+    return *this;
+  }
+
   std::size_t control_count() const { return static_cast<std::size_t>(initial_.size()); }
   std::string control_name(std::size_t j) const { return std::to_string(j + 1); }
   const Eigen::VectorXd& initial() const { return initial_; }
   const Eigen::VectorXd& perturbations() const { return perturbations_; }
   const Eigen::VectorXd& scales() const { return scales_; }
+  const Eigen::VectorXd& lower_bounds() const { return lower_; }
+  const Eigen::VectorXd& upper_bounds() const { return upper_; }
   double objective_weight() const { return weight_; }
   const std::vector<ConstraintSpec>& constraints() const { return constraints_; }
 
@@ -88,7 +104,7 @@ class FunctionModel {
   Eigen::VectorXd initial_;
   std::vector<ConstraintSpec> constraints_;
   double weight_;
-  Eigen::VectorXd perturbations_, scales_;
+  Eigen::VectorXd perturbations_, scales_, lower_, upper_;
 };
 
 }  // namespace post

@@ -41,8 +41,11 @@ DynamicMatrix<T> null_space_projector(const DynamicMatrix<T>& a);
 
 template <Scalar T>
 DynamicVector<T> minimum_norm_solution(const DynamicMatrix<T>& a, const DynamicVector<T>& b, const T& threshold) {
-  Eigen::CompleteOrthogonalDecomposition<DynamicMatrix<T>> decomposition(a);
+  // The threshold must be set before the decomposition: its orthogonal factor Z is built for the
+  // rank found then, and a solve at another rank reads reflectors that were never computed.
+  Eigen::CompleteOrthogonalDecomposition<DynamicMatrix<T>> decomposition(a.rows(), a.cols());
   decomposition.setThreshold(threshold);
+  decomposition.compute(a);
   return decomposition.solve(b);
 }
 

@@ -38,6 +38,8 @@ SearchResult newton_raphson(const Model& model, const SearchOptions& options, Ob
       search.finish(SearchStatus::no_progress,
                     "no step along the Newton correction lowers P2; the targets may be infeasible, or the start "
                     "too far for the linearization");
+    } else if (search.constraint_correction_stalled()) {
+      search.finish(SearchStatus::no_progress, search.stalled_message());
     }
   }
   return search.result();

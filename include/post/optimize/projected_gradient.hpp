@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -37,22 +38,27 @@ inline std::vector<Eigen::Index> active_set(const std::vector<ConstraintSpec>& s
 
 }  // namespace detail
 
-/// \brief Minimizes the model's weighted objective subject to its constraints by the accelerated
-/// projected gradient method, as the seed describes it:
+/// \brief Minimizes the model's weighted objective subject to its constraints and the controls'
+/// bounds by the accelerated projected gradient method, as the seed describes it:
 /// - an infeasible point (P2 > `p2_tolerance`) takes constraint steps (`Search::correct_constraints`)
-///   until it is feasible, and every optimization step is followed by one (the iteration pairs);
+///   until it is feasible, and so does an optimization step that ends infeasible (an iteration
+///   pair; one that ends feasible is followed by the next optimization step, as in Table 13);
 /// - an optimization step projects the gradient g onto the tangent plane of the active
-///   constraints, `P = I - A^+ A`; an active inequality whose multiplier (`A'^+ g`) says the
-///   cost falls into the interior is relaxed;
+///   constraints and bounds, `P = I - A^+ A`; an active inequality or bound whose multiplier
+///   (`A'^+ g`) says the cost falls into the interior is relaxed;
 /// - the direction is `-P H P g` with Davidon's (DFP) inverse-Hessian estimate H over the
 ///   manifold, updated from successive projected gradients and reset when the active set changes;
 /// - the one-dimensional search (`line_minimum`) minimizes the estimated net cost
 ///   `h = F - lambda' c_A`: the cost less the linearized cost of correcting back to the
-///   constraints; it stops short of the linearized boundary of an inactive inequality;
+///   constraints, each trial first corrected toward them (`Search::restored`, our addition: a
+///   second-order correction); it stops short of the linearized boundary of an inactive
+///   inequality and of the bounds;
 /// - CTHA (eq. 39), the angle between g and P g, tends to 90 deg at a constrained optimum;
 /// - it stops when two successive iteration pairs change the cost by less than `cost_tolerance`
 ///   and the scaled controls by less than `control_tolerance` at a feasible point, or when a
-///   feasible point's projected gradient promises less than `cost_tolerance`, or at the
+///   feasible point's projected gradient promises less than `cost_tolerance`, after a last
+///   constraint step that polishes the point (and goes on if that moved the cost by more than
+///   its tolerance); or with `no_progress` when the constraint steps stall; or at the
 ///   iteration limit.
 /// `observe(record)` is called after every iteration.
 template <class Policy = ForwardDifference, OptimizationModel Model, class Observer>
@@ -66,33 +72,58 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
   std::vector<Eigen::Index> previous_active;
   Eigen::VectorXd previous_z, previous_projected;
   std::optional<std::pair<double, Eigen::VectorXd>> previous_pair_end;  // (cost, z)
+  // Convergence at the end of an optimization step: the search ends on the constraints, by a
+  // last correction with the latest sensitivities `d` where the step used some of their
+  // tolerance (POST's Table 13 ends so). Converged unless that correction moved the cost by more
+  // than its tolerance (it found another branch of the constraints: the search goes on).
+  const auto converge_after_optimization = [&](std::string message, const auto& d) {
+    if (search.p2() > 0.0) {
+      const auto start = Search<Policy, Model>::cpu_now();
+      const double cost = search.cost();
+      std::size_t runs = 0;
+      double step = 0.0;
+      search.correct_constraints(d, runs, step);
+      search.record(StepKind::constraint, step, std::nullopt, runs, search.seconds_since(start));
+      observe(search.result().iterations.back());
+      if (!(std::abs(search.cost() - cost) <= options.cost_tolerance)) return false;
+    }
+    search.finish(SearchStatus::converged, std::move(message));
+    return true;
+  };
+  // The end of an iteration pair, a feasible point after an optimization step (and after the
+  // constraint steps that followed it, if it needed them): compared with the previous pair's end.
+  const auto pair_converged = [&] {
+    const bool converged =
+        previous_pair_end && std::abs(search.cost() - previous_pair_end->first) < options.cost_tolerance &&
+        (search.z() - previous_pair_end->second).template lpNorm<Eigen::Infinity>() < options.control_tolerance;
+    previous_pair_end = {search.cost(), search.z()};
+    return converged;
+  };
+  const std::string pair_message =
+      "the last two iteration pairs changed the cost and the controls by less than their tolerances";
   StepKind last = StepKind::start;
   for (std::size_t iteration = 1; iteration <= options.max_iterations && !search.finished(); ++iteration) {
     const auto start = Search<Policy, Model>::cpu_now();
     std::size_t runs = 0;
     const auto d = search.sensitivities(runs);
     if (!d) break;
-    const bool feasible = search.p2() <= options.p2_tolerance;
-    if (last == StepKind::optimization || !feasible) {
+    if (!(search.p2() <= options.p2_tolerance)) {
       double step = 0.0;
       const bool improved = search.correct_constraints(*d, runs, step);
       search.record(StepKind::constraint, step, std::nullopt, runs, search.seconds_since(start));
       observe(search.result().iterations.back());
-      if (!improved && !(search.p2() <= options.p2_tolerance)) {
+      if (!improved) {
         search.finish(SearchStatus::no_progress,
                       "the constraint correction found no point with a lower P2; the targets may be infeasible "
                       "or contradictory, or the controls cannot reach them");
         break;
       }
-      if (last == StepKind::optimization && search.p2() <= options.p2_tolerance) {
-        // The end of an iteration pair: compare it with the previous pair's end.
-        if (previous_pair_end && std::abs(search.cost() - previous_pair_end->first) < options.cost_tolerance &&
-            (search.z() - previous_pair_end->second).template lpNorm<Eigen::Infinity>() < options.control_tolerance) {
-          search.finish(SearchStatus::converged,
-                        "the last two iteration pairs changed the cost and the "
-                        "controls by less than their tolerances");
-        }
-        previous_pair_end = {search.cost(), search.z()};
+      if (search.constraint_correction_stalled()) {
+        search.finish(SearchStatus::no_progress, search.stalled_message());
+        break;
+      }
+      if (last == StepKind::optimization && search.p2() <= options.p2_tolerance && pair_converged()) {
+        search.finish(SearchStatus::converged, pair_message);
       }
       last = StepKind::constraint;
       continue;
@@ -102,9 +133,33 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
     std::vector<Eigen::Index> relaxed, active;
     Eigen::MatrixXd a, projection;
     Eigen::VectorXd multipliers;
+    // Rows of the active set: the model's constraints (0 to n - 1), then the controls held at
+    // their lower bound (n + j, normal +e_j) or upper bound (n + m + j, normal -e_j).
+    const auto n = static_cast<Eigen::Index>(specs.size());
+    const auto is_inequality = [&](Eigen::Index row) {
+      return row >= n || specs[static_cast<std::size_t>(row)].relation != Relation::equal;
+    };
+    const auto value_of = [&](Eigen::Index row, const Eigen::VectorXd& c, const Eigen::VectorXd& z) {
+      if (row < n) return c[row];
+      const Eigen::Index j = (row - n) % m;
+      return row < n + m ? z[j] - search.lower()[j] : search.upper()[j] - z[j];
+    };
     while (true) {
       active = detail::active_set(specs, search.constraints(), relaxed);
-      a = d->jacobian(active, Eigen::all);
+      for (const std::size_t held : search.at_bound()) {
+        const auto j = static_cast<Eigen::Index>(held);
+        const Eigen::Index row = search.z()[j] <= search.lower()[j] ? n + j : n + m + j;
+        if (std::find(relaxed.begin(), relaxed.end(), row) == relaxed.end()) active.push_back(row);
+      }
+      a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(active.size()), m);
+      for (std::size_t i = 0; i < active.size(); ++i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        if (active[i] < n) {
+          a.row(k) = d->jacobian.row(active[i]);
+        } else {
+          a(k, (active[i] - n) % m) = active[i] < n + m ? 1.0 : -1.0;
+        }
+      }
       if (active.empty()) {
         projection = Eigen::MatrixXd::Identity(m, m);
         multipliers.resize(0);
@@ -116,7 +171,7 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
       Eigen::Index most_negative = -1;
       for (std::size_t i = 0; i < active.size(); ++i) {
         const auto k = static_cast<Eigen::Index>(i);
-        if (specs[static_cast<std::size_t>(active[i])].relation != Relation::equal && multipliers[k] < 0.0 &&
+        if (is_inequality(active[i]) && multipliers[k] < 0.0 &&
             (most_negative < 0 || multipliers[k] < multipliers[most_negative])) {
           most_negative = k;
         }
@@ -146,19 +201,24 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
     if (!(slope < 0.0) || -slope < options.cost_tolerance) {
       search.record(StepKind::optimization, 0.0, ctha, runs, search.seconds_since(start));
       observe(search.result().iterations.back());
-      search.finish(SearchStatus::converged, "the projected gradient promises less than the cost tolerance (CTHA " +
-                                                 std::to_string(ctha) + " deg)");
-      break;
+      if (converge_after_optimization(
+              "the projected gradient promises less than the cost tolerance (CTHA " + std::to_string(ctha) + " deg)",
+              *d)) {
+        break;
+      }
+      last = StepKind::constraint;
+      continue;
     }
     // The estimated net cost h = F - lambda' c_A, minimized along the ray.
-    const auto net_cost_of = [&](double cost, const Eigen::VectorXd& c) {
+    const auto net_cost_of = [&](double cost, const Eigen::VectorXd& c, const Eigen::VectorXd& z) {
       for (std::size_t i = 0; i < active.size(); ++i)
-        cost -= multipliers[static_cast<Eigen::Index>(i)] * c[active[i]];
+        cost -= multipliers[static_cast<Eigen::Index>(i)] * value_of(active[i], c, z);
       return cost;
     };
-    const double h0 = net_cost_of(search.cost(), search.constraints());
+    const double h0 = net_cost_of(search.cost(), search.constraints(), search.z());
     const double length = direction.lpNorm<Eigen::Infinity>();
-    // No longer than the step limit, nor past the linearized boundary of an inactive inequality.
+    // No longer than the step limit, nor past the linearized boundary of an inactive inequality
+    // or a bound.
     double longest = options.max_step / length;
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
@@ -168,22 +228,41 @@ SearchResult projected_gradient(const Model& model, const SearchOptions& options
         longest = std::min(longest, -search.constraints()[k] / rate);
       }
     }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double z = search.z()[j];
+      if (direction[j] < 0.0 && z > search.lower()[j])
+        longest = std::min(longest, (z - search.lower()[j]) / -direction[j]);
+      if (direction[j] > 0.0 && z < search.upper()[j])
+        longest = std::min(longest, (search.upper()[j] - z) / direction[j]);
+    }
     const double alpha_1 = std::min(metric_learned ? 1.0 : options.first_optimization_step / length, longest);
-    auto line = line_minimum(
-        h0, slope, alpha_1, longest, [&](double alpha) { return search.trial(direction, alpha, runs); },
-        [&](const auto& trial) { return net_cost_of(trial.cost, trial.c); });
+    // Each trial is corrected back toward the constraints before it is judged, so that the net
+    // cost's linearization applies only to what the correction leaves.
+    const auto restored_trial = [&](double alpha) {
+      auto trial = search.trial(direction, alpha, runs);
+      if (trial) trial = search.restored(std::move(*trial), d->jacobian, alpha, runs);
+      return trial;
+    };
+    auto line = line_minimum(h0, slope, alpha_1, longest, restored_trial,
+                             [&](const auto& trial) { return net_cost_of(trial.cost, trial.c, trial.z); });
     if (!line.point) {
       search.record(StepKind::optimization, 0.0, ctha, runs, search.seconds_since(start));
       observe(search.result().iterations.back());
-      search.finish(
-          SearchStatus::converged,
-          "no step along the projected gradient lowers the estimated net cost (CTHA " + std::to_string(ctha) + " deg)");
-      break;
+      if (converge_after_optimization("no step along the projected gradient lowers the estimated net cost (CTHA " +
+                                          std::to_string(ctha) + " deg)",
+                                      *d)) {
+        break;
+      }
+      last = StepKind::constraint;
+      continue;
     }
     search.adopt(std::move(*line.point));
     search.record(StepKind::optimization, line.alpha * length, ctha, runs, search.seconds_since(start));
     observe(search.result().iterations.back());
     last = StepKind::optimization;
+    if (search.p2() <= options.p2_tolerance && pair_converged() && !converge_after_optimization(pair_message, *d)) {
+      last = StepKind::constraint;
+    }
   }
   return search.result();
 }

@@ -38,6 +38,7 @@ struct SearchOptions {
   double max_step = 1.0;
   /// The first optimization step in scaled controls, before the Davidon metric has learned a scale.
   double first_optimization_step = 0.05;
+
   std::size_t threads = 1;  ///< threads for the perturbed runs
   /// Keep the detailed trace (`SearchResult::trace`): every trial and every set of sensitivities,
   /// in the order the search made them.
@@ -68,7 +69,7 @@ enum class SearchStatus {
   converged,
   iteration_limit,
   no_progress,  ///< a one-dimensional search found no better point (see the message)
-  no_effect,    ///< a control moves nothing (a zero sensitivity column)
+  no_effect,    ///< no control moves anything (every sensitivity column zero)
   failed,       ///< a run failed where the search cannot go around it (see the message)
 };
 
@@ -111,10 +112,14 @@ struct IterationRecord {
   double p2 = 0.0;                 ///< seed eq. 38, at the new point
   std::optional<double> ctha_deg;  ///< seed eq. 39, for optimization steps
   Eigen::VectorXd controls;
-  Eigen::VectorXd errors;    ///< the weighted constraint errors
-  double step = 0.0;         ///< the scaled length of the step taken (infinity norm)
-  std::size_t runs = 0;      ///< trajectories this iteration cost
-  double cpu_seconds = 0.0;  ///< processor time of the iteration, all threads
+  Eigen::VectorXd errors;  ///< the weighted constraint errors
+  /// The controls (by index) frozen at this iteration: their perturbed runs changed nothing, so
+  /// the step left them where they were (`SearchResult::warnings` names them).
+  std::vector<std::size_t> frozen;
+  std::vector<std::size_t> at_bound;  ///< the controls (by index) at one of their bounds
+  double step = 0.0;                  ///< the scaled length of the step taken (infinity norm)
+  std::size_t runs = 0;               ///< trajectories this iteration cost
+  double cpu_seconds = 0.0;           ///< processor time of the iteration, all threads
 };
 
 /// \brief An entry of the detailed trace: what the search flew, in the order it flew it.
@@ -158,6 +163,9 @@ struct SearchResult {
   double p2 = 0.0;
   std::optional<double> ctha_deg;
   std::vector<IterationRecord> iterations;
+  /// What the search went around on its way, in order: each control it froze, and at which
+  /// iteration (a table node past the end of a phase whose end moved, say).
+  std::vector<std::string> warnings;
   std::size_t trajectory_runs = 0;
   std::vector<TraceEntry> trace;  ///< when `SearchOptions::trace`
 };
@@ -192,6 +200,21 @@ class Search {
     if (!(scale_.array() > 0.0).all() || !scale_.allFinite()) {
       throw InputError("a control's scale is not positive", "give each control a positive scale");
     }
+    const ControlBounds bounds = control_bounds(model);
+    if (bounds.lower.size() != m || bounds.upper.size() != m) {
+      throw InputError("the controls' bounds differ in number from the controls", "give each control its bounds");
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double lower = bounds.lower[j], upper = bounds.upper[j], initial = model.initial()[j];
+      if (!(lower < upper) || !(initial >= lower && initial <= upper)) {
+        std::ostringstream problem;
+        problem << "control " << model.control_name(static_cast<std::size_t>(j)) << " starts at " << initial
+                << " with bounds [" << lower << ", " << upper << "]";
+        throw InputError(problem.str(), "give a lower bound below the upper one and a start between them");
+      }
+    }
+    lower_ = bounds.lower.cwiseQuotient(scale_);
+    upper_ = bounds.upper.cwiseQuotient(scale_);
     const auto start = cpu_now();
     auto first = try_evaluate(model.initial());
     if (!first) {
@@ -208,6 +231,17 @@ class Search {
   }
 
   const Eigen::VectorXd& z() const { return z_; }
+  /// The controls' bounds in scaled controls (infinite for none).
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+  /// The controls at a bound at the current point, by index.
+  std::vector<std::size_t> at_bound() const {
+    std::vector<std::size_t> held;
+    for (Eigen::Index j = 0; j < z_.size(); ++j) {
+      if (z_[j] <= lower_[j] || z_[j] >= upper_[j]) held.push_back(static_cast<std::size_t>(j));
+    }
+    return held;
+  }
   double p2() const { return p2_; }
   /// The objective times its weight: what the search minimizes.
   double cost() const { return sign_ * current_.evaluation.objective; }
@@ -246,12 +280,21 @@ class Search {
       const double factor = (specs[i].relation == Relation::at_most ? -1.0 : 1.0) / specs[i].tolerance;
       scaled.jacobian.row(static_cast<Eigen::Index>(i)) *= factor;
     }
-    if (!s.unmoved.empty()) {
-      finish(SearchStatus::no_effect, "control " + model_.control_name(s.unmoved.front()) +
-                                          " changes neither the objective nor any constraint; remove it, or "
-                                          "check that it acts on the trajectory");
+    if (s.unmoved.size() == model_.control_count()) {
+      finish(SearchStatus::no_effect,
+             "no control changes the objective or any constraint; check that the controls act on the trajectory");
       return std::nullopt;
     }
+    for (const std::size_t j : s.unmoved) {
+      if (std::find(frozen_.begin(), frozen_.end(), j) != frozen_.end()) continue;
+      std::ostringstream warning;
+      warning << "iteration " << result_.iterations.size() << ": control " << model_.control_name(j)
+              << " changes neither the objective nor any constraint; it stays at "
+              << u(z_)[static_cast<Eigen::Index>(j)]
+              << " while it does not (remove it, or check that it acts on the trajectory)";
+      result_.warnings.push_back(warning.str());
+    }
+    frozen_ = std::move(s.unmoved);
     return scaled;
   }
 
@@ -261,27 +304,89 @@ class Search {
   /// linearization), the same search along the steepest descent of the linearized P2, `-A' c`,
   /// at its exact linearized minimum. Returns false when no trial lowers P2.
   bool correct_constraints(const Scaled& d, std::size_t& runs, double& step) {
+    const double p2_before = p2_;
+    const bool improved = correct_constraints_once(d, runs, step);
+    stalled_ = improved && p2_ > (1.0 - kSmallestConstraintProgress) * p2_before ? stalled_ + 1 : 0;
+    return improved;
+  }
+
+  /// Whether the last `kStalledConstraintSteps` constraint steps each removed less than
+  /// `kSmallestConstraintProgress` of P2 and P2 is still above its tolerance: the searches stop
+  /// with `no_progress` (`stalled_message`) rather than spend their iterations on it.
+  bool constraint_correction_stalled() const {
+    return stalled_ >= kStalledConstraintSteps && !(p2_ <= options_.p2_tolerance);
+  }
+  std::string stalled_message() const {
+    std::ostringstream message;
+    message << "the last " << kStalledConstraintSteps << " constraint steps each removed less than "
+            << 100.0 * kSmallestConstraintProgress << " % of P2 (now " << p2_
+            << "); the targets may be infeasible or contradictory (P2 is near its least-squares minimum), or a "
+               "control's scale or range keeps it from reaching them";
+    return message.str();
+  }
+  static constexpr double kSmallestConstraintProgress = 0.01;
+  static constexpr std::size_t kStalledConstraintSteps = 3;
+
+ private:
+  /// The constraints a correction from normalized constraints `c` must zero: the equalities and
+  /// the violated inequalities.
+  std::vector<Eigen::Index> violated_rows(const Eigen::VectorXd& c) const {
     std::vector<Eigen::Index> violated;
     for (std::size_t i = 0; i < specs().size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      if (specs()[i].relation == Relation::equal || c_[k] < 0.0) violated.push_back(k);
+      if (specs()[i].relation == Relation::equal || c[k] < 0.0) violated.push_back(k);
     }
+    return violated;
+  }
+
+  bool correct_constraints_once(const Scaled& d, std::size_t& runs, double& step) {
+    const std::vector<Eigen::Index> violated = violated_rows(c_);
     step = 0.0;
     if (violated.empty()) return true;
-    const Eigen::MatrixXd a = d.jacobian(violated, Eigen::all);
+    Eigen::MatrixXd a = d.jacobian(violated, Eigen::all);
     const Eigen::VectorXd c = c_(violated);
-    if (search_p2(limited(-minimum_norm_solution(a, c, kRankThreshold)), runs, step)) return true;
+    if (search_p2(limited(bounded_correction(a, c, z_)), runs, step)) return true;
     const Eigen::VectorXd descent = -(a.transpose() * c);
     const double along = (a * descent).squaredNorm();
     return along > 0.0 && search_p2(limited(descent * (descent.squaredNorm() / along)), runs, step);
   }
 
+  /// The minimum-norm correction `-a^+ c` from `z` that keeps the controls at a bound there when
+  /// the others can make it as well in the linearization; else the one that holds only those it
+  /// would push outward. `a` is left with the held controls' columns zeroed.
+  Eigen::VectorXd bounded_correction(Eigen::MatrixXd& a, const Eigen::VectorXd& c, const Eigen::VectorXd& z) const {
+    const Eigen::MatrixXd full = a;
+    const auto residual = [&](const Eigen::VectorXd& correction) { return (full * correction + c).norm(); };
+    Eigen::MatrixXd others = a;
+    for (Eigen::Index j = 0; j < z.size(); ++j) {
+      if (z[j] <= lower_[j] || z[j] >= upper_[j]) others.col(j).setZero();
+    }
+    const Eigen::VectorXd by_others = -minimum_norm_solution(others, c, kRankThreshold);
+    while (true) {
+      Eigen::VectorXd correction = -minimum_norm_solution(a, c, kRankThreshold);
+      bool held = false;
+      for (Eigen::Index j = 0; j < z.size(); ++j) {
+        const bool outward = (z[j] <= lower_[j] && correction[j] < 0.0) || (z[j] >= upper_[j] && correction[j] > 0.0);
+        if (outward && a.col(j).any()) {
+          a.col(j).setZero();
+          held = true;
+        }
+      }
+      if (held) continue;
+      if (residual(by_others) <= residual(correction) + kRankThreshold * c.norm()) {
+        a = std::move(others);
+        return by_others;
+      }
+      return correction;
+    }
+  }
+
+ public:
   /// Moves to the lowest P2 found along `direction` (the full step first: accepted when it
   /// removes three quarters of P2, as Newton's step does near a solution); false when none is lower.
   bool search_p2(const Eigen::VectorXd& direction, std::size_t& runs, double& step) {
     const double p2_0 = p2_;
     auto best = trial(direction, 1.0, runs);
-    double best_alpha = 1.0;
     if (!(best && best->p2 <= 0.25 * p2_0)) {
       // P2 along the ray, as if the constraints were linear, is p2_0 (1 - alpha)^2: its curvature
       // from the trial at 1 places the next.
@@ -289,15 +394,12 @@ class Search {
       double alpha = std::isfinite(p2_1) ? std::clamp(p2_0 / (p2_1 + p2_0), 0.05, 0.9) : 0.5;
       for (int attempt = 0; attempt < 5; ++attempt, alpha *= 0.5) {
         auto candidate = trial(direction, alpha, runs);
-        if (candidate && (!best || candidate->p2 < best->p2)) {
-          best = std::move(candidate);
-          best_alpha = alpha;
-        }
+        if (candidate && (!best || candidate->p2 < best->p2)) best = std::move(candidate);
         if (best && best->p2 < p2_0) break;
       }
     }
     if (!best || !(best->p2 < p2_0)) return false;
-    step = best_alpha * direction.lpNorm<Eigen::Infinity>();
+    step = (best->z - z_).template lpNorm<Eigen::Infinity>();
     adopt(std::move(*best));
     return true;
   }
@@ -311,9 +413,29 @@ class Search {
     double cost;
   };
   std::optional<Trial> trial(const Eigen::VectorXd& direction, double alpha, std::size_t& runs) {
+    return trial_at(z_ + alpha * direction, alpha, runs);
+  }
+
+  /// The trial `t` of a search from the current point, corrected back toward the constraints
+  /// when it is outside P2 <= `p2_tolerance`: one linearized correction with the current point's
+  /// scaled Jacobian `jacobian` (the minimum-norm step that zeroes the linearization of the
+  /// equalities and the inequalities `t` violates, a second-order correction). The corrected
+  /// point, or `t` when the correction's run fails or is no better in P2.
+  Trial restored(Trial t, const Eigen::MatrixXd& jacobian, double alpha, std::size_t& runs) {
+    if (t.p2 <= options_.p2_tolerance) return t;
+    const std::vector<Eigen::Index> violated = violated_rows(t.c);
+    Eigen::MatrixXd a = jacobian(violated, Eigen::all);
+    auto corrected = trial_at(t.z + bounded_correction(a, t.c(violated), t.z), alpha, runs);
+    if (corrected && corrected->p2 < t.p2) return std::move(*corrected);
+    return t;
+  }
+
+  /// The evaluated point `unbounded`, moved inside the controls' bounds (`alpha`: its fraction of
+  /// the search direction, for the trace).
+  std::optional<Trial> trial_at(const Eigen::VectorXd& unbounded, double alpha, std::size_t& runs) {
+    const Eigen::VectorXd z = unbounded.cwiseMax(lower_).cwiseMin(upper_);
     ++runs;
     ++result_.trajectory_runs;
-    const Eigen::VectorXd z = z_ + alpha * direction;
     auto nominal = try_evaluate(u(z));
     std::optional<Trial> t;
     if (nominal) t = make_trial(z, std::move(*nominal));
@@ -357,6 +479,8 @@ class Search {
     r.ctha_deg = ctha;
     r.controls = u(z_);
     r.errors = weighted_errors(specs(), c_);
+    if (kind != StepKind::start) r.frozen = frozen_;
+    r.at_bound = at_bound();
     r.step = step;
     r.runs = runs;
     r.cpu_seconds = cpu_seconds;
@@ -417,11 +541,13 @@ class Search {
   SearchOptions options_;
   Policy policy_;
   double sign_;
-  Eigen::VectorXd scale_, perturbation_, z_, c_;
+  Eigen::VectorXd scale_, perturbation_, lower_, upper_, z_, c_;
   Nominal current_;
   double p2_ = 0.0;
   ThreadPool pool_;
   std::string failure_;
+  std::size_t stalled_ = 0;          // constraint steps in a row below kSmallestConstraintProgress
+  std::vector<std::size_t> frozen_;  // the controls the last sensitivities found unmoved
   SearchResult result_;
 };
 

@@ -40,7 +40,9 @@ inline std::string json_rows(const Eigen::MatrixXd& m) {
 /// - `controls` and `constraints`: the final point, by name (the dependent variables' achieved
 ///   values, SI);
 /// - `iterations`: per iteration `iteration`, `kind`, `objective`, `p2`, `ctha_deg`, `step`,
-///   `runs`, `cpu_seconds`, `controls` and the weighted constraint `errors`, in the model's order;
+///   `runs`, `cpu_seconds`, `controls`, the weighted constraint `errors`, in the model's order,
+///   and the names of the controls `frozen` there (they moved nothing) and `at_bound`;
+/// - `warnings`: what the search went around (`SearchResult::warnings`);
 /// - `trace` (empty unless `SearchOptions::trace`): per entry `kind` (start, sensitivities or
 ///   trial), `iteration`, `runs`, and for trials `alpha`, `controls`, `objective`, `p2` and
 ///   `failure`, for sensitivities `controls`, `gradient` and `jacobian` (rows: dependent
@@ -70,8 +72,18 @@ void write_json(std::ostream& out, const SearchResult& result, const Model& mode
         << ", \"objective\": " << json_number(r.objective) << ", \"p2\": " << json_number(r.p2)
         << ", \"ctha_deg\": " << optional(r.ctha_deg) << ", \"step\": " << json_number(r.step)
         << ", \"runs\": " << r.runs << ", \"cpu_seconds\": " << json_number(r.cpu_seconds)
-        << ", \"controls\": " << json_array(r.controls) << ", \"errors\": " << json_array(r.errors) << "}";
+        << ", \"controls\": " << json_array(r.controls) << ", \"errors\": " << json_array(r.errors)
+        << ", \"frozen\": [";
+    for (std::size_t j = 0; j < r.frozen.size(); ++j)
+      out << (j ? ", " : "") << json_string(model.control_name(r.frozen[j]));
+    out << "], \"at_bound\": [";
+    for (std::size_t j = 0; j < r.at_bound.size(); ++j)
+      out << (j ? ", " : "") << json_string(model.control_name(r.at_bound[j]));
+    out << "]}";
   }
+  out << "], \"warnings\": [";
+  for (std::size_t k = 0; k < result.warnings.size(); ++k)
+    out << (k ? ", " : "") << json_string(result.warnings[k]);
   out << "], \"trace\": [";
   for (std::size_t k = 0; k < result.trace.size(); ++k) {
     const TraceEntry& e = result.trace[k];

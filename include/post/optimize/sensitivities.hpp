@@ -26,7 +26,9 @@ namespace post {
 /// minimizes weight times the objective (negative to maximize). The constraints. `evaluate(u)`
 /// gives a nominal (its `evaluation` and whatever it caches for perturbed runs), and
 /// `evaluate_perturbed(nominal, u, j)` the evaluation at `u`, which differs from the nominal's
-/// controls in control `j` only. Both are const and safe to call from several threads.
+/// controls in control `j` only. Both are const and safe to call from several threads. A model
+/// may also give its controls simple bounds, `lower_bounds()` and `upper_bounds()` (in the
+/// controls' units, infinite for none; `control_bounds`): no search evaluates it outside them.
 template <class M>
 concept OptimizationModel = requires(const M& model, const Eigen::VectorXd& u, const typename M::Nominal& nominal) {
   { model.control_count() } -> std::convertible_to<std::size_t>;
@@ -40,6 +42,26 @@ concept OptimizationModel = requires(const M& model, const Eigen::VectorXd& u, c
   { nominal.evaluation } -> std::convertible_to<const Evaluation&>;
   { model.evaluate_perturbed(nominal, u, std::size_t{}) } -> std::same_as<Evaluation>;
 };
+
+/// \brief The simple bounds of a model's controls, in their units.
+struct ControlBounds {
+  Eigen::VectorXd lower, upper;
+};
+
+/// \brief `model.lower_bounds()` and `model.upper_bounds()` where the model has them, else none.
+template <OptimizationModel Model>
+ControlBounds control_bounds(const Model& model) {
+  if constexpr (requires {
+                  { model.lower_bounds() } -> std::convertible_to<Eigen::VectorXd>;
+                  { model.upper_bounds() } -> std::convertible_to<Eigen::VectorXd>;
+                }) {
+    return {model.lower_bounds(), model.upper_bounds()};
+  } else {
+    const auto m = static_cast<Eigen::Index>(model.control_count());
+    constexpr double kNone = std::numeric_limits<double>::infinity();
+    return {Eigen::VectorXd::Constant(m, -kNone), Eigen::VectorXd::Constant(m, kNone)};
+  }
+}
 
 /// \brief dF/du and dy/du at a point, the perturbations to use next time, and the runs spent.
 struct Sensitivities {
@@ -129,13 +151,37 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
     }
   }
   constexpr std::size_t per = Policy::runs_per_control;
+  // Every perturbed run stays within the controls' bounds: a forward difference that would
+  // cross one is taken backward; a symmetric one that would becomes the one-sided second-order
+  // difference (4 f(u + h) - f(u + 2h) - 3 f(u)) / (2h), h pointing away from the bound.
+  const ControlBounds bounds = control_bounds(model);
+  Eigen::VectorXd h = du;
+  std::vector<bool> one_sided(m, false);
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto k = static_cast<Eigen::Index>(j);
+    const auto inside = [&](double shift) {
+      return u[k] + shift >= bounds.lower[k] && u[k] + shift <= bounds.upper[k];
+    };
+    const bool both = inside(du[k]) && inside(-du[k]);
+    if (per == 1 ? inside(du[k]) : both) continue;
+    const int reach = per == 1 ? 1 : 2;  // the farthest run, in perturbations
+    if (inside(-reach * du[k])) {
+      h[k] = -du[k];
+    } else if (!inside(reach * du[k])) {
+      throw InputError("control " + model.control_name(j) + " lies within " + std::to_string(reach) +
+                           " perturbations of both its bounds",
+                       "shorten its perturbation, or widen its bounds");
+    }
+    one_sided[j] = per == 2;
+  }
   const std::vector<std::size_t> order = detail::longest_first(model);
   std::vector<Evaluation> runs(m * per);
   pool.run(m * per, [&](std::size_t slot) {
     const std::size_t task = order[slot / per] * per + slot % per;
     const std::size_t j = task / per;
+    const auto k = static_cast<Eigen::Index>(j);
     Eigen::VectorXd shifted = u;
-    shifted[static_cast<Eigen::Index>(j)] += (task % per == 0 ? 1.0 : -1.0) * du[static_cast<Eigen::Index>(j)];
+    shifted[k] += (task % per == 0 ? 1.0 : (one_sided[j] ? 2.0 : -1.0)) * h[k];
     runs[task] = model.evaluate_perturbed(nominal, shifted, j);
     detail::require_finite(runs[task], j);
   });
@@ -155,12 +201,15 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
   }
   const auto set_column = [&](std::size_t j, const Evaluation& plus, const Evaluation* minus) {
     const auto k = static_cast<Eigen::Index>(j);
-    if (minus) {
-      s.gradient[k] = (plus.objective - minus->objective) / (2.0 * du[k]);
-      s.jacobian.col(k) = (plus.dependent - minus->dependent) / (2.0 * du[k]);
+    if (minus && one_sided[j]) {
+      s.gradient[k] = (4.0 * plus.objective - minus->objective - 3.0 * base.objective) / (2.0 * h[k]);
+      s.jacobian.col(k) = (4.0 * plus.dependent - minus->dependent - 3.0 * base.dependent) / (2.0 * h[k]);
+    } else if (minus) {
+      s.gradient[k] = (plus.objective - minus->objective) / (2.0 * h[k]);
+      s.jacobian.col(k) = (plus.dependent - minus->dependent) / (2.0 * h[k]);
     } else {
-      s.gradient[k] = (plus.objective - base.objective) / du[k];
-      s.jacobian.col(k) = (plus.dependent - base.dependent) / du[k];
+      s.gradient[k] = (plus.objective - base.objective) / h[k];
+      s.jacobian.col(k) = (plus.dependent - base.dependent) / h[k];
     }
   };
   if constexpr (std::same_as<Policy, AutomaticDifference>) {
@@ -168,13 +217,15 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
     std::vector<std::size_t> inaccurate;
     for (std::size_t j = 0; j < m; ++j) {
       moves[j] = detail::move_of(specs, base, runs[j], policy.objective_unit);
-      if (moves[j] < policy.too_small || moves[j] > policy.too_large) inaccurate.push_back(j);
+      const auto k = static_cast<Eigen::Index>(j);
+      const bool reversible = u[k] - h[k] >= bounds.lower[k] && u[k] - h[k] <= bounds.upper[k];
+      if ((moves[j] < policy.too_small || moves[j] > policy.too_large) && reversible) inaccurate.push_back(j);
     }
     std::vector<Evaluation> reversed(inaccurate.size());
     pool.run(inaccurate.size(), [&](std::size_t task) {
       const std::size_t j = inaccurate[task];
       Eigen::VectorXd shifted = u;
-      shifted[static_cast<Eigen::Index>(j)] -= du[static_cast<Eigen::Index>(j)];
+      shifted[static_cast<Eigen::Index>(j)] -= h[static_cast<Eigen::Index>(j)];
       reversed[task] = model.evaluate_perturbed(nominal, shifted, j);
       detail::require_finite(reversed[task], j);
     });

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <concepts>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -114,8 +115,10 @@ using ControlHandle =
                  control::Start, control::SteeringTableValue, control::AerodynamicMultiplier, control::Impulse>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
-/// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s) and its scale
-/// (the search moves u / scale; default |initial|, or 1000 perturbations for a zero start).
+/// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s), its scale
+/// (the search moves u / scale; default |initial|, or 1000 perturbations for a zero start) and
+/// its simple bounds in the user's unit (no search flies it outside them, its perturbed runs
+/// included; a search reports the controls at a bound in each iteration's `at_bound`).
 struct Control {
   std::string name;
   ControlHandle handle;
@@ -123,6 +126,8 @@ struct Control {
   double perturbation = 0.0;
   double unit = 1.0;
   std::optional<double> scale;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 };
 
 /// \brief Where a dependent variable or the objective is read: the plus side of the start event
@@ -229,6 +234,12 @@ class TrajectoryProblem {
   }
   Eigen::VectorXd perturbations() const {
     return column([](const Control& c) { return c.perturbation; });
+  }
+  Eigen::VectorXd lower_bounds() const {
+    return column([](const Control& c) { return c.lower; });
+  }
+  Eigen::VectorXd upper_bounds() const {
+    return column([](const Control& c) { return c.upper; });
   }
   Eigen::VectorXd scales() const {
     return column([](const Control& c) {
