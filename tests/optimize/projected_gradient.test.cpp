@@ -7,6 +7,7 @@
 #include <post/optimize/newton_raphson.hpp>
 #include <post/optimize/projected_gradient.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -116,6 +117,26 @@ TEST_CASE("HS71 with the bounds as control bounds: the same optimum, no run outs
     CHECK(result.iterations.back().at_bound == std::vector<std::size_t>{0});
     CHECK(outside == 0);
   }
+}
+
+TEST_CASE("at a bound the differences step inside: backward first-order, one-sided second-order symmetric") {
+  // f = exp(u), y = sin(u) at the upper bound u = 1: every run at u - h or u - 2h.
+  const auto f = [](const Vector& x) {
+    CHECK(x[0] <= 1.0);
+    return post::Evaluation{std::exp(x[0]), vector({std::sin(x[0])})};
+  };
+  auto model = post::FunctionModel(f, vector({1.0}), {equal("y", 0.0)}).with_bounds(vector({0.0}), vector({1.0}));
+  const auto nominal = model.evaluate(model.initial());
+  const auto error = [&]<class Policy>(Policy, double h) {
+    const auto s = post::sensitivities<Policy>(model, nominal, model.initial(), vector({h}), 1);
+    return std::max(std::abs(s.gradient[0] - std::exp(1.0)), std::abs(s.jacobian(0, 0) - std::cos(1.0)));
+  };
+  const double h = 1e-3;
+  const double forward = error(post::ForwardDifference{}, h), symmetric = error(post::SymmetricDifference{}, h);
+  CHECK(forward < std::exp(1.0) * h);
+  CHECK(forward > 0.25 * std::exp(1.0) * h);  // first order: about e h / 2
+  CHECK(symmetric < std::exp(1.0) * h * h);
+  CHECK(symmetric / error(post::SymmetricDifference{}, 0.5 * h) == doctest::Approx(4.0).epsilon(0.05));
 }
 
 TEST_CASE("a start outside a control's bounds, or crossed bounds, are refused naming the control") {

@@ -306,7 +306,8 @@ class Search {
   bool correct_constraints(const Scaled& d, std::size_t& runs, double& step) {
     const double p2_before = p2_;
     const bool improved = correct_constraints_once(d, runs, step);
-    stalled_ = improved && p2_ > (1.0 - kSmallestConstraintProgress) * p2_before ? stalled_ + 1 : 0;
+    const bool restoring = !(p2_before <= options_.p2_tolerance);  // not a feasible point's polish
+    stalled_ = restoring && improved && p2_ > (1.0 - kSmallestConstraintProgress) * p2_before ? stalled_ + 1 : 0;
     return improved;
   }
 
