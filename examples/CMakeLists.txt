@@ -7,7 +7,7 @@ add_library(post_example_parts STATIC
   compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp
   compiled_once/ascent_optimization.cpp compiled_once/entry_optimization.cpp compiled_once/orbit_optimization.cpp
   compiled_once/decomposition.cpp
-  compiled_once/entry_targeting.cpp
+  compiled_once/entry_targeting.cpp compiled_once/nesc_check_cases.cpp
   ssto_entry_study.cpp)
 target_link_libraries(post_example_parts PUBLIC post_example_simulators PRIVATE post_project_options)
 
@@ -17,7 +17,7 @@ endif()
 
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
-    ssto_entry orbital_elements transtage_transfer geostationary_decomposition)
+    ssto_entry orbital_elements transtage_transfer geostationary_decomposition nesc_check_cases)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
@@ -72,6 +72,13 @@ if(POST_BUILD_TESTS)
     set_tests_properties(example_geostationary_decomposition_json example_geostationary_decomposition_files
       PROPERTIES DISABLED TRUE)
   endif()
+  # The NESC 6-DOF check-cases: ten objects; case 2's body rates at 30 s within the tools' 0.003 deg/s.
+  add_test(NAME example_nesc_check_cases_json COMMAND nesc_check_cases --json)
+  set_tests_properties(example_nesc_check_cases_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "^\\[\\{\"case\": 1, \"time_s\": 30,.*\\{\"case\": 2, [^}]*\"p_deg_s\": 12\\.6(1[5-9]|2[01])[^}]*\"r_deg_s\": 31\\.1(1[7-9]|2[0-3]).*\\{\"case\": 10, [^}]*\\}\\]")
+  add_test(NAME example_nesc_check_cases_files
+    COMMAND nesc_check_cases --output-dir ${CMAKE_CURRENT_BINARY_DIR}/nesc_check_cases_output)
+  set_tests_properties(example_nesc_check_cases_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cases.csv")
   add_test(NAME example_entry_targeting_json COMMAND entry_targeting --json)
   set_tests_properties(example_entry_targeting_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"converged\"")
   add_test(NAME example_cruise_point_performance_json COMMAND cruise_point_performance --json)

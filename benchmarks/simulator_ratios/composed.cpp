@@ -58,11 +58,13 @@ const Case<RigidSimulator>& rigid() {
     Case<RigidSimulator> c{
         RigidSimulator(earth, post::NoAtmosphere<>(), post::LaunchSite<>{0.3, 1.0, 4.0e5, 0.5, 7000.0, 0.0, 1.0},
                        post::PointMassGravity<>(earth.gravitational_parameter), post::NoWind<>(),
-                       post::RigidBodyStart<>{inertia(), {}, post::Vector3<post::Body>(0.05, 0.6, -0.08)}),
+                       post::RigidBodyStart<>{.body_rates = post::Vector3<post::Body>(0.05, 0.6, -0.08)}),
         {},
         {}};
     c.phase = c.simulator.first_phase(
-        {.stage = post::Stage<double, RigidModels>{1000.0, 0.0, {}, std::nullopt}, .end = {"time", kSteps * kStep6}},
+        {.stage =
+             post::Stage<double, RigidModels>{1000.0, 0.0, {}, std::nullopt, post::MassProperties<>({}, inertia())},
+         .end = {"time", kSteps * kStep6}},
         c.start);
     return c;
   }();

@@ -104,6 +104,20 @@ struct CoefficientTerm;
 template <Scalar T = double>
 class CoefficientAerodynamics;
 template <Scalar T = double>
+class CoefficientSum;
+template <Scalar T = double>
+class CoefficientTriple;
+template <Scalar T = double>
+struct ReferenceLengths;
+template <Scalar T = double>
+class AerodynamicMoments;
+template <Scalar T = double>
+struct MassPoint;
+template <Scalar T = double>
+struct MassPropertiesAt;
+template <Scalar T = double>
+class MassProperties;
+template <Scalar T = double>
 struct SteeringPolynomial;
 template <Scalar T = double>
 struct SteeringTable;
@@ -133,6 +147,8 @@ template <Scalar T = double>
 struct OrbitVariables;
 template <Scalar T = double>
 struct VelocityLossVariables;
+template <Scalar T = double>
+struct RotationVariables;
 template <Scalar T = double>
 struct FlightVariables;
 template <Scalar T = double>
@@ -167,6 +183,8 @@ template <Scalar T = double>
 struct GuidanceCommand;
 template <Scalar T = double>
 struct RigidBodyStart;
+template <Scalar T = double>
+struct AttitudeAutopilot;
 template <Scalar T = double, class Models = AllModels>
 struct PhaseData;
 

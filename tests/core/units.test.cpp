@@ -21,10 +21,14 @@ TEST_CASE("English units convert by their legal definitions") {
         doctest::Approx(0.09290304).epsilon(1e-15));
   CHECK(post::to_si(1.0, Dimension::specific_angular_momentum, UnitSystem::english) ==
         doctest::Approx(0.09290304).epsilon(1e-15));
+  // 1 ft lbf = 0.3048 m x 4.4482216152605 N; 1 slug ft^2 = 14.593902937 kg x 0.3048^2 m^2 (NIST SP 811).
+  CHECK(post::to_si(1.0, Dimension::moment, UnitSystem::english) == doctest::Approx(1.3558179483314).epsilon(1e-12));
+  CHECK(post::to_si(1.0, Dimension::moment_of_inertia, UnitSystem::english) ==
+        doctest::Approx(1.3558179483314).epsilon(1e-12));
 }
 
 TEST_CASE("conversion round-trips and the constants can be changed") {
-  for (int d = 0; d <= static_cast<int>(Dimension::specific_angular_momentum); ++d) {
+  for (int d = 0; d <= static_cast<int>(Dimension::moment_of_inertia); ++d) {
     const auto dimension = static_cast<Dimension>(d);
     const double si = post::to_si(123.456, dimension, UnitSystem::english);
     CHECK(post::from_si(si, dimension, UnitSystem::english) == doctest::Approx(123.456).epsilon(1e-15));

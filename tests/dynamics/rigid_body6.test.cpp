@@ -34,14 +34,14 @@ post::Planet<double> free_space() {
 
 const post::LaunchSite<> kSite{0.3, 1.0, 1.0e6, 0.5};
 
-Rigid free_body(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& rates) {
+Rigid free_body(const Eigen::Vector3d& rates) {
   return Rigid(free_space(), post::NoAtmosphere<>(), kSite, post::PointMassGravity<>(1.0), post::NoWind<>(),
-               post::RigidBodyStart<>{inertia, {}, post::Vector3<post::Body>(rates)});
+               post::RigidBodyStart<>{.body_rates = post::Vector3<post::Body>(rates)});
 }
 
-/// A 1 t body without engines.
-post::Stage<> inert() {
-  return {1000.0, 0.0, {}, std::nullopt};
+/// A 1 t body without engines, of inertia `inertia` about its centre of mass at the origin.
+post::Stage<> inert(const Eigen::Matrix3d& inertia) {
+  return {1000.0, 0.0, {}, std::nullopt, post::MassProperties<>({}, inertia)};
 }
 
 post::StepControl tight(double tolerance) {
@@ -58,8 +58,8 @@ TEST_CASE("a torque-free rigid body keeps its energy and angular momentum throug
   // inertial Euler yaw (the middle angle, which does not wrap), which moves with the attitude only.
   Eigen::Matrix3d inertia;
   inertia << 1200.0, -50.0, 30.0, -50.0, 2000.0, -20.0, 30.0, -20.0, 2600.0;
-  const Rigid body = free_body(inertia, {0.05, 0.6, -0.08});
-  post::PhaseInput<> rk4{.name = "rk4", .stage = inert(), .step = 0.002, .end = {"time", 25.0}};
+  const Rigid body = free_body({0.05, 0.6, -0.08});
+  post::PhaseInput<> rk4{.name = "rk4", .stage = inert(inertia), .step = 0.002, .end = {"time", 25.0}};
   rk4.interrupts.push_back({"every 5 s", post::EventKind::roving, "time", post::repeating_values(5.0, 5.0, 4), {}});
   post::PhaseInput<> dop853{
       .name = "dop853", .integrator = post::AdaptiveIntegration<post::Dop853>{tight(1e-13)}, .end = {"time", 60.0}};
@@ -68,13 +68,12 @@ TEST_CASE("a torque-free rigid body keeps its energy and angular momentum throug
       .name = "adams", .integrator = post::AdamsIntegration{tight(1e-13)}, .end = {"time", 100.0}};
   const auto result = body.run({rk4, dop853, adams});
 
-  const auto& dynamics = body.dynamics();
   const auto& start = result.samples.front().state;
-  const double energy = dynamics.rotational_energy(start);
-  const auto momentum = dynamics.angular_momentum(start);
+  const double energy = post::rotational_energy(inertia, start.body_rates);
+  const auto momentum = Rigid::dynamics_type::angular_momentum(start, inertia);
   const auto check = [&](const post::State6<>& x) {
-    CHECK(std::abs(dynamics.rotational_energy(x) - energy) <= 1e-10 * energy);
-    CHECK((dynamics.angular_momentum(x) - momentum).norm() <= 1e-10 * momentum.norm());
+    CHECK(std::abs(post::rotational_energy(inertia, x.body_rates) - energy) <= 1e-10 * energy);
+    CHECK((Rigid::dynamics_type::angular_momentum(x, inertia) - momentum).norm() <= 1e-10 * momentum.norm());
     CHECK(std::abs(x.attitude.norm() - 1.0) < 1e-10);
   };
   std::vector<std::string> names;
@@ -98,10 +97,13 @@ TEST_CASE("a torque-free rigid body keeps its energy and angular momentum throug
 TEST_CASE("an axisymmetric body's rates precess at Euler's rate (I3 - I1) / I1 omega_3") {
   // I = diag(I1, I1, I3): omega_3 is constant and (omega_1, omega_2) turns at lambda =
   // (I3 - I1) / I1 omega_3, so omega(t) = (w cos(lambda t), w sin(lambda t), omega_3).
-  const double i1 = 100.0, i3 = 250.0, w = 0.3, w3 = 1.0;
-  const Rigid body = free_body(Eigen::Vector3d(i1, i1, i3).asDiagonal(), {w, 0.0, w3});
+  const double i1 = 100.0, i3 = 180.0, w = 0.3, w3 = 1.0;  // a flat disc-like body (i3 <= 2 i1)
+  const Rigid body = free_body({w, 0.0, w3});
   const double lambda = (i3 - i1) / i1 * w3;
-  const auto result = body.run({{.name = "spin", .stage = inert(), .step = 0.001, .end = {"time", 20.0}}});
+  const auto result = body.run({{.name = "spin",
+                                 .stage = inert(Eigen::Vector3d(i1, i1, i3).asDiagonal()),
+                                 .step = 0.001,
+                                 .end = {"time", 20.0}}});
   for (const auto& s : result.samples) {
     const double t = s.variables.time;
     const Eigen::Vector3d expected(w * std::cos(lambda * t), w * std::sin(lambda * t), w3);
@@ -115,10 +117,8 @@ TEST_CASE("with no moments the 6DOF translation is 3DOF's: a burn at a fixed ine
   const double pitch = 0.3;
   const auto earth = post::planets::spherical_earth();
   const post::LaunchSite<> pad{0.5, -1.4, 0.0, 1.57};
-  const auto q_body_launch = post::Quaternion<post::Body, post::Launch>::from_rotation(
-      post::rotation_from_euler<post::RollYawPitch, post::Body, post::Launch>(post::EulerAngles<>{0.0, 0.0, pitch}));
   const Rigid rigid(earth, post::NoAtmosphere<>(), pad, post::PointMassGravity<>(earth.gravitational_parameter),
-                    post::NoWind<>(), post::RigidBodyStart<>{Eigen::Matrix3d::Identity() * 1e5, q_body_launch, {}});
+                    post::NoWind<>(), post::RigidBodyStart<>{.pitch = pitch});
   const Steered steered(earth, post::NoAtmosphere<>(), pad, post::PointMassGravity<>(earth.gravitational_parameter));
   const post::Stage<> rocket{2.0e4, 8.0e4, {post::RocketEngine<>{2.0e6, 300.0, 1.0}}, std::nullopt};
   const auto three = steered.run({{.name = "burn",
@@ -126,7 +126,9 @@ TEST_CASE("with no moments the 6DOF translation is 3DOF's: a burn at a fixed ine
                                    .pitch = post::SteeringPolynomial<>{pitch, {}},
                                    .step = 0.5,
                                    .end = {"propellant_mass", 1.0e4}}});
-  const auto six = rigid.run({{.name = "burn", .stage = rocket, .step = 0.5, .end = {"propellant_mass", 1.0e4}}});
+  post::Stage<> rigid_rocket = rocket;
+  rigid_rocket.mass_properties = post::MassProperties<>({}, Eigen::Matrix3d::Identity() * 1e5);
+  const auto six = rigid.run({{.name = "burn", .stage = rigid_rocket, .step = 0.5, .end = {"propellant_mass", 1.0e4}}});
   REQUIRE(three.samples.size() == six.samples.size());
   for (std::size_t i = 0; i < three.samples.size(); ++i) {
     const auto& a = three.samples[i];
@@ -139,13 +141,27 @@ TEST_CASE("with no moments the 6DOF translation is 3DOF's: a burn at a fixed ine
   CHECK(six.final.variables.time == doctest::Approx(three.final.variables.time).epsilon(1e-12));
 }
 
-TEST_CASE("rigid-body phases give no steering, and the inertia must be a positive-definite tensor") {
-  const Rigid body = free_body(Eigen::Matrix3d::Identity(), {0.0, 0.0, 0.1});
-  const post::PhaseInput<> steered{
-      .name = "steered", .stage = inert(), .pitch = post::SteeringPolynomial<>{0.1, {}}, .end = {"time", 1.0}};
+TEST_CASE("rigid-body phases give no steering, need mass properties, and the inertia must be physical") {
+  const Rigid body = free_body({0.0, 0.0, 0.1});
+  const post::PhaseInput<> steered{.name = "steered",
+                                   .stage = inert(Eigen::Matrix3d::Identity()),
+                                   .pitch = post::SteeringPolynomial<>{0.1, {}},
+                                   .end = {"time", 1.0}};
   CHECK_THROWS_WITH_AS(body.run({steered}), doctest::Contains("integrate the attitude"), post::InputError);
+  const post::PhaseInput<> massless{.name = "no inertia", .stage = post::Stage<>{1000.0}, .end = {"time", 1.0}};
+  CHECK_THROWS_WITH_AS(body.run({massless}), doctest::Contains("no mass properties"), post::InputError);
+  const auto refused = [](const Eigen::Matrix3d& inertia) {
+    CHECK_THROWS_WITH_AS(post::MassProperties<>({}, inertia), doctest::Contains("triangle inequality"),
+                         post::InputError);
+  };
   Eigen::Matrix3d indefinite = Eigen::Matrix3d::Identity();
   indefinite(2, 2) = -1.0;
-  CHECK_THROWS_WITH_AS(free_body(indefinite, {0.0, 0.0, 0.1}), doctest::Contains("positive definite"),
-                       post::InputError);
+  refused(indefinite);
+  refused(Eigen::Vector3d(1.0, 1.0, 2.5).asDiagonal());  // I_zz > I_xx + I_yy: no body has it
+  Eigen::Matrix3d skew = Eigen::Matrix3d::Identity();
+  skew(0, 1) = 0.1;
+  refused(skew);
+  CHECK_THROWS_WITH_AS(
+      post::MassProperties<>({{2000.0, {}, Eigen::Matrix3d::Identity()}, {1000.0, {}, Eigen::Matrix3d::Identity()}}),
+      doctest::Contains("strictly increasing"), post::InputError);
 }

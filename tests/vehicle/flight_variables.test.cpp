@@ -16,9 +16,11 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   constexpr auto kSky = hana::keys(post::SkyVariables<>{});
   constexpr auto kPointing = hana::keys(post::PointingVariables<>{});
   constexpr auto kLosses = hana::keys(post::VelocityLossVariables<>{});
+  constexpr auto kRotation = hana::keys(post::RotationVariables<>{});
   static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value +
                     decltype(hana::size(kConic))::value + decltype(hana::size(kSky))::value +
-                    decltype(hana::size(kPointing))::value + decltype(hana::size(kLosses))::value ==
+                    decltype(hana::size(kPointing))::value + decltype(hana::size(kLosses))::value +
+                    decltype(hana::size(kRotation))::value ==
                 post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
   const auto check = [&](auto key, bool before_attitude, bool orbit, bool loss = false) {
@@ -35,6 +37,7 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   hana::for_each(kSky, [&](auto key) { check(key, true, true); });
   hana::for_each(kPointing, [&](auto key) { check(key, false, true); });
   hana::for_each(kLosses, [&](auto key) { check(key, true, false, true); });
+  hana::for_each(kRotation, [&](auto key) { check(key, false, false); });
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {
@@ -44,6 +47,7 @@ TEST_CASE("names and POST's short names resolve to the same field; unknown names
   CHECK(post::find_flight_variable("WPROP").field == &post::FlightVariables<>::propellant_mass);
   CHECK(post::find_flight_variable("ECCEN").field == &post::FlightVariables<>::eccentricity);
   CHECK(post::find_flight_variable("HAPO").field == &post::FlightVariables<>::apoapsis_altitude);
+  CHECK(post::find_flight_variable("PITR").field == &post::FlightVariables<>::relative_pitch);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("unknown variable 'ALTITUD'"),
                        post::InputError);
   CHECK_THROWS_WITH_AS(post::find_flight_variable("ALTITUD"), doctest::Contains("use one of: time, "),

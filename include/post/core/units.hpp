@@ -59,6 +59,8 @@ enum class Dimension {
   gravitational_parameter,    ///< ft^3/s^2 | m^3/s^2
   specific_energy,            ///< ft^2/s^2 | J/kg (m^2/s^2)
   specific_angular_momentum,  ///< ft^2/s | m^2/s
+  moment,                     ///< ft lb | N m
+  moment_of_inertia,          ///< slug ft^2 | kg m^2
 };
 
 namespace detail {
@@ -66,7 +68,7 @@ struct DimensionInfo {
   std::string_view english_symbol;
   std::string_view metric_symbol;
 };
-inline constexpr std::array<DimensionInfo, 23> kDimensionInfo{{
+inline constexpr std::array<DimensionInfo, 25> kDimensionInfo{{
     {"-", "-"},
     {"deg", "deg"},
     {"deg/s", "deg/s"},
@@ -90,6 +92,8 @@ inline constexpr std::array<DimensionInfo, 23> kDimensionInfo{{
     {"ft^3/s^2", "m^3/s^2"},
     {"ft^2/s^2", "J/kg"},
     {"ft^2/s", "m^2/s"},
+    {"ft lb", "N m"},
+    {"slug ft^2", "kg m^2"},
 }};
 }  // namespace detail
 
@@ -127,6 +131,10 @@ inline double si_per_unit(Dimension dimension, UnitSystem system, const UnitCons
       return c.kilograms_per_slug() / (ft * ft * ft);
     case Dimension::temperature:
       return c.kelvins_per_rankine;
+    case Dimension::moment:
+      return c.newtons_per_pound_force() * ft;
+    case Dimension::moment_of_inertia:
+      return c.kilograms_per_slug() * ft * ft;
     case Dimension::heat_rate:
     case Dimension::heat_load:
     case Dimension::heat_rate_rate:

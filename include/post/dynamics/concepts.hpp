@@ -39,8 +39,9 @@ concept FlightState = std::copyable<S> && std::default_initializable<S> &&
 ///
 /// Associated types: `D::scalar`; `D::State`, a `FlightState`; `D::models`, the model set; and
 /// `D::Data`, the phase data in force (`PhaseData<scalar, models>`), which the engine fills at
-/// each event from the phases' input. `D::steers_attitude` is true when the attitude follows the
-/// steering channels (3DOF's perfect autopilot) and false when the state carries it (6DOF), and
+/// each event from the phases' input. `D::steers_attitude` is true when the phases' steering
+/// channels give the attitude (3DOF's perfect autopilot follows them, a 6DOF autopilot tracks
+/// them) and false when they give nothing (6DOF without an autopilot), and
 /// `D::has_guidance` when user guidance may steer.
 ///
 /// Valid expressions, for `d` a `const D`, `data` a `const D::Data`, `t` a scalar (s), `x` a
@@ -55,6 +56,8 @@ concept FlightState = std::copyable<S> && std::default_initializable<S> &&
 ///   right-hand side, where adaptive integrators end their steps;
 /// - `d.at_event(x)`: the state an event starts from (6DOF renormalizes its quaternion);
 /// - `d.planet()`: the `Planet`, whose gravitational parameter the conic integrators use.
+/// - optionally `d.check_phase(data)`: throws `InputError` for phase data these dynamics cannot
+///   fly (6DOF: a stage without mass properties), at each event.
 template <class D>
 concept Dynamics = FlightState<typename D::State> &&
     requires(const D& d, const typename D::Data& data, const typename D::scalar& t, const typename D::State& x,

@@ -40,6 +40,9 @@ struct TranslationalRates {
   Vector3<Body, T> aerodynamic;  ///< F_A, N
   T ideal_thrust{};              ///< S: the engines' thrust magnitudes at the throttle, vacuum for rockets, N
   T pressure_thrust{};           ///< P: what back pressure takes of the rockets' thrust, N
+  /// 6DOF: the thrust's moment about the vehicle reference frame's origin (N m, body axes; zero
+  /// unless asked for)
+  Vector3<Body, T> thrust_moment;
 };
 
 /// \brief The forces at state `x` with attitude `C_body_eci` under `active`, in `environment`
@@ -48,8 +51,10 @@ struct TranslationalRates {
 /// throttle table's or full throttle within the acceleration limit. `known` holds the variables before the attitude
 /// (and `v_air` the velocity relative to the air); this fills in the angle of attack, the throttle, and, when `full`,
 /// every other after-attitude variable but the attitude angles and the rates along the motion. The sideslip and bank
-/// are computed where a coefficient term needs them.
-template <Scalar T, class Environment, class Models, class State>
+/// are computed where a coefficient term needs them. With `ThrustMoment` (6DOF) the result also
+/// carries the thrust's moment about the reference frame's origin, each engine's thrust acting
+/// at its gimbal point.
+template <Scalar T, bool ThrustMoment = false, class Environment, class Models, class State>
 [[gnu::always_inline]] inline TranslationalRates<T> assemble_forces(const Environment& environment,
                                                                     const PhaseData<T, Models>& active, const State& x,
                                                                     const Vector3<Eci, T>& v_air,
@@ -78,6 +83,9 @@ template <Scalar T, class Environment, class Models, class State>
     }
   }
   Vector3<Body, T> full_thrust = active.rocket_vacuum_thrust - active.rocket_exit_area * known.pressure;
+  Vector3<Body, T> full_moment;
+  if constexpr (ThrustMoment)
+    full_moment = active.rocket_vacuum_moment - active.rocket_exit_area_moment * known.pressure;
   T full_flow = active.rocket_mass_flow;
   T full_ideal = active.rocket_thrust_sum;
   if constexpr (Models::template has_engine<RocketEngine<T>, T>) {
@@ -87,6 +95,10 @@ template <Scalar T, class Environment, class Models, class State>
           model_if<RocketEngine<T>>(active.stage.engines[tabulated.engine])
               ->performance(known, tabulated.thrust_argument, tabulated.impulse_argument);
       full_thrust += active.thrust_direction[tabulated.engine] * rocket.vacuum_thrust;
+      if constexpr (ThrustMoment) {
+        full_moment += cross(active.gimbal_point[tabulated.engine], active.thrust_direction[tabulated.engine]) *
+                       rocket.vacuum_thrust;
+      }
       full_ideal += rocket.vacuum_thrust;
       full_flow += rocket.mass_flow;
     }
@@ -101,6 +113,8 @@ template <Scalar T, class Environment, class Models, class State>
               if constexpr (!std::same_as<std::decay_t<decltype(engine)>, RocketEngine<T>>) {
                 const T thrust = engine.thrust(air, T(1));
                 full_thrust += active.thrust_direction[e] * thrust;
+                if constexpr (ThrustMoment)
+                  full_moment += cross(active.gimbal_point[e], active.thrust_direction[e]) * thrust;
                 full_ideal += abs(thrust);
                 full_flow += engine.mass_flow(air, T(1));
               }
@@ -133,7 +147,8 @@ template <Scalar T, class Environment, class Models, class State>
   }
   return {acceleration,           mass_flow,
           full_thrust * throttle, aero,
-          full_ideal * throttle,  active.rocket_exit_area_sum * known.pressure * throttle};
+          full_ideal * throttle,  active.rocket_exit_area_sum * known.pressure * throttle,
+          full_moment * throttle};
 }
 
 }  // namespace post

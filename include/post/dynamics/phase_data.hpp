@@ -55,7 +55,12 @@ struct PhaseData {
   T rocket_exit_area_sum{};  ///< the sum of A_e,e, m^2
   T rocket_mass_flow{};      ///< kg/s at full throttle
   std::array<Vector3<Body, T>, 15> thrust_direction{};  ///< of each engine
-  std::array<std::size_t, 15> air_breathing{};          ///< indices of the turbojets and ramjets
+  /// 6DOF: the same sums' moments about the vehicle reference frame's origin, of u_e T_vac,e and
+  /// u_e A_e,e acting at each rocket's gimbal point, and each engine's gimbal point.
+  Vector3<Body, T> rocket_vacuum_moment;
+  Vector3<Body, T> rocket_exit_area_moment;
+  std::array<Vector3<Body, T>, 15> gimbal_point{};
+  std::array<std::size_t, 15> air_breathing{};  ///< indices of the turbojets and ramjets
   std::size_t air_breathing_count = 0;
   /// A rocket whose thrust or Isp is a table (outside the sums above but for its exit area): its
   /// index and the tables' arguments (null: the constant).

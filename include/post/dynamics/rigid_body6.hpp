@@ -1,14 +1,14 @@
 #pragma once
 /// \file
-/// \brief The 6DOF equations of motion of a rigid body: the translational equations of 3DOF
-/// with the attitude integrated instead of steered, the quaternion kinematics (seed eq. 19) and
-/// Euler's equations (seed eq. 27). This is the skeleton of 6D POST: the forces are 3DOF's, the
-/// moments are zero (torque-free rotation) and the inertia tensor is constant; the moments,
-/// mass properties and flight control system come with the 6D POST issue.
+/// \brief The 6DOF equations of motion of a rigid body (6D POST): the translational equations of
+/// 3DOF with the attitude integrated instead of steered, the quaternion kinematics (seed eq. 19)
+/// and Euler's equations with a varying inertia (seed eq. 27), turned by the aerodynamic and
+/// thrust moments about the centre of mass.
 
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <concepts>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -21,60 +21,75 @@
 #include "post/core/rotation.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
+#include "post/dynamics/attitude.hpp"
+#include "post/dynamics/attitude_autopilot.hpp"
 #include "post/dynamics/flight_environment.hpp"
 #include "post/dynamics/force_assembly.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/dynamics/model_piece.hpp"
 #include "post/dynamics/phase_data.hpp"
 #include "post/dynamics/rate_along.hpp"
+#include "post/dynamics/rotation_variables.hpp"
 #include "post/dynamics/state6.hpp"
 #include "post/fwd.hpp"
 #include "post/planet/concepts.hpp"
 #include "post/planet/gravity.hpp"
 #include "post/planet/planet.hpp"
+#include "post/planet/planet_frames.hpp"
 #include "post/planet/wind.hpp"
 #include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/mass_properties.hpp"
 #include "post/vehicle/model_set.hpp"
 
 namespace post {
 
-/// \brief The rotational data of a rigid body: its inertia tensor about the centre of mass in
-/// body axes (kg m^2; symmetric positive definite, products of inertia off the diagonal with
-/// POST's sign, `I_xy = -integral of x y dm`), its attitude at the start relative to the inertial
-/// launch frame (the frame of 3DOF's inertial Euler angles) and its body rates at the start (rad/s).
+/// \brief What a rigid body's start rates are relative to.
+enum class StartRates {
+  inertial,         ///< the body's rates relative to the inertial frame
+  planet_relative,  ///< relative to the turning planet: omega = omega_R + C_body_eci Omega_p
+};
+
+/// \brief How a rigid body starts turning: its attitude as three angles of one of the angle sets
+/// steering knows (`AttitudeAngles`: inertial Euler from the launch frame, relative Euler from
+/// north-east-down, aerodynamic from the air-relative velocity; rad) and its body rates p, q, r
+/// (rad/s, body axes) relative to the inertial frame or to the planet. The mass properties come
+/// from each phase's stage.
 template <Scalar T>
 struct RigidBodyStart {
-  Eigen::Matrix<T, 3, 3> inertia = Eigen::Matrix<T, 3, 3>::Identity();
-  Quaternion<Body, Launch, T> attitude;
+  AttitudeAngles angles = AttitudeAngles::inertial_euler;
+  T roll{};
+  T yaw{};
+  T pitch{};
   Vector3<Body, T> body_rates;
+  StartRates rates = StartRates::inertial;
 
-  /// \brief Throws `InputError` unless the inertia tensor is finite, symmetric and positive
-  /// definite and the rates and attitude are finite.
+  /// \brief Throws `InputError` unless the angles and rates are finite.
   const RigidBodyStart& validate() const {
-    using std::abs;
-    const bool finite =
-        inertia.allFinite() && attitude.coefficients().allFinite() && body_rates.components().allFinite();
-    const T scale = inertia.cwiseAbs().maxCoeff();
-    const bool symmetric = finite && (inertia - inertia.transpose()).cwiseAbs().maxCoeff() <= T(1e-12) * scale;
-    if (!symmetric || Eigen::LLT<Eigen::Matrix<T, 3, 3>>(inertia).info() != Eigen::Success) {
+    using std::isfinite;
+    if (!(isfinite(roll) && isfinite(yaw) && isfinite(pitch) && body_rates.components().allFinite())) {
       std::ostringstream problem;
-      problem << "the rigid body's inertia tensor [" << inertia.row(0) << "; " << inertia.row(1) << "; "
-              << inertia.row(2) << "] kg m^2 is not finite, symmetric and positive definite, or its attitude or "
-              << "rates are not finite";
-      throw InputError(problem.str(), "give the inertia about the centre of mass in body axes, in kg m^2");
+      problem << "the rigid body's start angles (roll " << roll << ", yaw " << yaw << ", pitch " << pitch
+              << " rad) or body rates (" << body_rates.x() << ", " << body_rates.y() << ", " << body_rates.z()
+              << " rad/s) are not finite";
+      throw InputError(problem.str(), "give finite angles in rad and rates in rad/s");
     }
     return *this;
   }
 };
 
-/// \brief Rigid-body motion: translation as in `Translational3` (the same force assembly, with
-/// the attitude from the state), the quaternion kinematics `dq/dt = 1/2 q ⊗ (0, omega)` (seed
-/// eq. 19) and Euler's equations `I domega/dt = M - omega x I omega` (seed eq. 27 with a
-/// constant inertia, `I' = 0`, and `M = 0` in this skeleton). The equations use the unit
-/// quaternion `q / |q|`; the phase engine renormalizes the state's quaternion at every event
-/// (`at_event`). A `Dynamics` (concepts.hpp); its phases do not steer.
+/// \brief Rigid-body motion (seed eqs. 19 and 27): translation as in `Translational3` (the same
+/// force assembly, with the attitude from the state), the quaternion kinematics
+/// `dq/dt = 1/2 q ⊗ (0, omega)` and Euler's equations `I domega/dt = M - omega x I omega - I' omega`
+/// with the stage's inertia tensor `I` at the vehicle's mass and `I' = dI/dm dm/dt`. The moment
+/// about the centre of mass r_cg is the thrust's, each engine's force acting at its gimbal point,
+/// `sum (r_e - r_cg) x F_e`, plus the aerodynamic one moved from the moment reference point,
+/// `M_ref + (r_ref - r_cg) x F_A`. The equations use the unit quaternion `q / |q|`; the phase
+/// engine renormalizes the state's quaternion at every event (`at_event`). Each phase's stage
+/// must give its mass properties. A `Dynamics` (concepts.hpp). Without an autopilot (`NoAutopilot`)
+/// its phases do not steer; with an `AttitudeAutopilot` their steering laws command the attitude
+/// it tracks, adding its commanded moment to the vehicle's.
 template <Atmosphere A, class G = ZonalGravity<typename A::scalar>, WindModel W = NoWind<typename A::scalar>,
-          class Models = AllModels>
+          class Models = AllModels, class Autopilot = NoAutopilot>
 requires GravityModel<G, typename A::scalar>
 class RigidBody6 {
   static_assert(!Models::has_velocity_losses,
@@ -87,16 +102,18 @@ class RigidBody6 {
   using models = Models;
   using Data = PhaseData<scalar, Models>;
   using Environment = FlightEnvironment<scalar, A, G, W>;
-  using Piece = ModelPiece;
-  /// The attitude is integrated: phases give no steering.
-  static constexpr bool steers_attitude = false;
+  /// The 3DOF models' piece and the mass-property table's interval.
+  using Piece = std::pair<ModelPiece, int>;
+  static constexpr bool kAutopilot = !std::same_as<Autopilot, NoAutopilot>;
+  /// The attitude is integrated: the phases' steering commands the autopilot, if there is one.
+  static constexpr bool steers_attitude = kAutopilot;
   static constexpr bool has_guidance = false;
 
   RigidBody6(Planet<scalar> planet, A atmosphere, LaunchSite<scalar> site, G gravity, W wind,
-             RigidBodyStart<scalar> start)
+             RigidBodyStart<scalar> start, Autopilot autopilot = {})
       : environment_(std::move(planet), std::move(atmosphere), site, std::move(gravity), std::move(wind)),
         start_(start.validate()),
-        inverse_inertia_(start_.inertia.inverse()) {}
+        autopilot_(validated(std::move(autopilot))) {}
 
   const Environment& environment() const { return environment_; }
   const Planet<scalar>& planet() const { return environment_.planet(); }
@@ -106,23 +123,27 @@ class RigidBody6 {
   /// \brief The same dynamics starting from `site`.
   RigidBody6 with_site(const LaunchSite<scalar>& site) const {
     return RigidBody6(environment_.planet(), environment_.atmosphere(), site, environment_.gravity(),
-                      environment_.wind(), start_);
+                      environment_.wind(), start_, autopilot_);
   }
 
   /// \brief The time of the initial state, s.
   const scalar& start_time() const { return environment_.site().time; }
 
-  /// \brief The state at the start with mass `mass` (kg): as the launch site gives it, with the start's
-  /// attitude (`q_body_eci = q_body_launch ⊗ q_launch_eci`) and body rates.
+  /// \brief The state at the start with mass `mass` (kg): as the launch site gives it, with the
+  /// start's attitude and body rates.
   State initial_state(const scalar& mass) const {
     const auto [r, v] = environment_.initial_position_velocity();
-    const auto q_launch_eci = Quaternion<Launch, Eci, scalar>::from_rotation(environment_.launch_frame());
     State x;
     x.position = r;
     x.velocity = v;
     x.mass = mass;
-    x.attitude = (start_.attitude * q_launch_eci).coefficients();
+    FlightVariables<T> at;
+    const Vector3<Eci, T> v_air = environment_.variables_before_attitude(Data{}, start_time(), x, false, at);
+    const Rotation<Body, Eci, T> C_body_eci = steered_attitude(start_.angles, start_.roll, start_.yaw, start_.pitch,
+                                                               environment_.launch_frame(), r, v, v_air);
+    x.attitude = Quaternion<Body, Eci, T>::from_rotation(C_body_eci).coefficients();
     x.body_rates = start_.body_rates;
+    if (start_.rates == StartRates::planet_relative) x.body_rates += C_body_eci * planet_angular_velocity(planet());
     return x;
   }
 
@@ -130,6 +151,20 @@ class RigidBody6 {
   State at_event(State x) const {
     x.attitude = x.q_body_eci().coefficients();
     return x;
+  }
+
+  /// \brief Throws `InputError` for a phase whose stage gives no mass properties, or that steers
+  /// by generalized acceleration (whose equations solve for the attitude the forces need, which
+  /// an autopilot cannot follow); the phase engine checks each phase's data with it.
+  void check_phase(const Data& active) const {
+    if (!active.stage.mass_properties) {
+      throw InputError("the phase's stage gives no mass properties, which a rigid-body (6DOF) run needs",
+                       "give the stage its MassProperties (centre of mass and inertia tensor)");
+    }
+    if (active.acceleration_steering) {
+      throw InputError("the phase steers by generalized acceleration, which the 6DOF autopilot does not track",
+                       "command the attitude with steering laws (polynomial, table, feedback, ...)");
+    }
   }
 
   /// \brief The right-hand side at time `t` (s) and state `x` under `active`; fills the whole
@@ -149,31 +184,40 @@ class RigidBody6 {
   Piece piece(const Data& active, const scalar& t, const State& x) const {
     FlightVariables<scalar> v;
     evaluate<false>(active, t, x, v);
-    return model_piece(environment_.atmosphere(), active, v);
+    return {model_piece(environment_.atmosphere(), active, v), active.stage.mass_properties->piece(x.mass)};
   }
 
-  /// \brief The rotational kinetic energy `omega . I omega / 2` (J) of `x`.
-  scalar rotational_energy(const State& x) const {
-    const auto& w = x.body_rates.components();
-    return w.dot(start_.inertia * w) / scalar(2);
-  }
-
-  /// \brief The angular momentum `C_eci_body I omega` (kg m^2/s, ECI) of `x`.
-  Vector3<Eci, scalar> angular_momentum(const State& x) const {
-    return x.q_body_eci().inverse() * Vector3<Body, scalar>(start_.inertia * x.body_rates.components());
+  /// \brief The angular momentum `C_eci_body I omega` (kg m^2/s, ECI) of `x` with inertia
+  /// `inertia` (kg m^2, body axes).
+  static Vector3<Eci, scalar> angular_momentum(const State& x, const Eigen::Matrix<scalar, 3, 3>& inertia) {
+    return x.q_body_eci().inverse() * Vector3<Body, scalar>(inertia * x.body_rates.components());
   }
 
  private:
   using T = scalar;
 
-  /// Without engines and aerodynamics in the model set, no force acts but gravity, and no model
-  /// reads the dictionary: an evaluation that does not fill it is gravity and the rotation alone.
+  /// Without engines, aerodynamics or moments, no force acts but gravity and no moment at all,
+  /// and no model reads the dictionary: an evaluation that does not fill it is gravity and the
+  /// rotation alone.
   static constexpr bool kForces = Models::has_engines || Models::has_aerodynamics;
   static constexpr bool kHeating = Models::template has_heating<T>;
 
+  /// The right-hand side, filling into `known` what it computes: the whole dictionary when
+  /// `Full`, else what the models need.
   template <bool Full>
   State evaluate(const Data& active, const T& t, const State& x, FlightVariables<T>& known) const {
-    if constexpr (!Full && !kForces && !kHeating) return free_motion(active, x);
+    MassPropertiesAt<T> scratch;
+    const MassPropertiesAt<T>& mass = active.stage.mass_properties->at(x.mass, scratch);
+    if constexpr (!Full && !kForces && !kHeating) {
+      if (!active.stage.moments) return free_motion(active, x, mass);  // gravity and the rotation alone
+    }
+    return forced<Full>(active, t, x, mass, known);
+  }
+
+  /// The same with the mass properties `mass` at the state's mass.
+  template <bool Full>
+  State forced(const Data& active, const T& t, const State& x, const MassPropertiesAt<T>& mass,
+               FlightVariables<T>& known) const {
     const Vector3<Eci, T> v_air = environment_.variables_before_attitude(active, t, x, Full, known);
     const Quaternion<Body, Eci, T> q = unit(x.attitude);
     const Rotation<Body, Eci, T> C_body_eci = q.to_rotation();
@@ -184,15 +228,31 @@ class RigidBody6 {
       known.yaw = euler.second;
       known.pitch = euler.third;
       environment_.pointing_variables(active, t, x.position, C_body_eci, known);
+      relative_euler_variables(C_body_eci, x.position, known);
+      mass_property_variables(mass, known);
     }
+    rate_variables(active, x, C_body_eci, known);
     const TranslationalRates<T> rates =
-        assemble_forces(environment_, active, x, v_air, C_body_eci, std::optional<T>(), known, Full);
+        assemble_forces<T, true>(environment_, active, x, v_air, C_body_eci, std::optional<T>(), known, Full);
+    Vector3<Body, T> moment = moment_about_center_of_mass(active, rates, mass, known, Full);
     State derivative;
     derivative.position = x.velocity;
     derivative.velocity = rates.acceleration;
     derivative.mass = -rates.mass_flow;
+    if constexpr (kAutopilot) {
+      const Vector3<Body, T> phi = attitude_error(commanded_attitude(active, x, v_air, known), C_body_eci);
+      moment += autopilot_.command(phi, x.body_rates, mass, derivative.mass, moment);
+      if (Full) {
+        known.attitude_error = phi.norm();
+        known.roll_moment = moment.x();
+        known.pitch_moment = moment.y();
+        known.yaw_moment = moment.z();
+      }
+    } else if (Full) {
+      known.attitude_error = T(std::numeric_limits<double>::quiet_NaN());
+    }
     derivative.attitude = q.derivative(x.body_rates);
-    derivative.body_rates = body_acceleration(x.body_rates);
+    derivative.body_rates = body_acceleration(x.body_rates, moment, mass, derivative.mass);
     if (active.heats) {
       derivative.heat_load = known.heat_rate;
       derivative.heating_indicator = active.heating.indicator_rate(known);
@@ -205,8 +265,74 @@ class RigidBody6 {
     return derivative;
   }
 
-  /// The derivative under gravity alone (within the ground constraint), with no mass flow.
-  State free_motion(const Data& active, const State& x) const {
+  /// The attitude the steering channels command: their angles from the dictionary `known` (the
+  /// actual attitude's, so that feedback laws read the angles flown), in the phase's angle set.
+  Rotation<Body, Eci, T> commanded_attitude(const Data& active, const State& x, const Vector3<Eci, T>& v_air,
+                                            const FlightVariables<T>& known) const {
+    return steered_attitude(active.attitude, active.channel[0].angle(known), active.channel[1].angle(known),
+                            active.channel[2].angle(known), environment_.launch_frame(), x.position, x.velocity, v_air);
+  }
+
+  static Autopilot validated(Autopilot autopilot) {
+    if constexpr (kAutopilot) autopilot.validate();
+    return autopilot;
+  }
+
+  /// The body rates, inertial and relative to the turning planet (and so to the air, which turns
+  /// with it), and the nondimensional rates the damping terms multiply: `p_R b / 2V_A`,
+  /// `q_R c / 2V_A`, `r_R b / 2V_A` with the moment coefficients' reference lengths (zero at rest
+  /// in the air or without moment coefficients).
+  void rate_variables(const Data& active, const State& x, const Rotation<Body, Eci, T>& C_body_eci,
+                      FlightVariables<T>& f) const {
+    const Vector3<Body, T>& w = x.body_rates;
+    const Vector3<Body, T> w_relative = w - C_body_eci * planet_angular_velocity(planet());
+    f.body_roll_rate = w.x();
+    f.body_pitch_rate = w.y();
+    f.body_yaw_rate = w.z();
+    f.relative_roll_rate = w_relative.x();
+    f.relative_pitch_rate = w_relative.y();
+    f.relative_yaw_rate = w_relative.z();
+    f.nondimensional_roll_rate = f.nondimensional_pitch_rate = f.nondimensional_yaw_rate = T(0);
+    if (active.stage.moments && f.atmosphere_speed > T(0)) {
+      const ReferenceLengths<T>& l = active.stage.moments->lengths();
+      const T half_over_speed = T(0.5) / f.atmosphere_speed;
+      f.nondimensional_roll_rate = w_relative.x() * l.roll * half_over_speed;
+      f.nondimensional_pitch_rate = w_relative.y() * l.pitch * half_over_speed;
+      f.nondimensional_yaw_rate = w_relative.z() * l.yaw * half_over_speed;
+    }
+  }
+
+  /// The moment about the centre of mass (N m, body axes): the thrust's `M_T0 - r_cg x F_T`
+  /// (M_T0 about the reference frame's origin) and the aerodynamic coefficients' moved from the
+  /// reference point, `M_ref + (r_ref - r_cg) x F_A` (without moment coefficients the
+  /// aerodynamic force acts through the centre of mass); recorded in the dictionary when `full`.
+  Vector3<Body, T> moment_about_center_of_mass(const Data& active, const TranslationalRates<T>& rates,
+                                               const MassPropertiesAt<T>& mass, FlightVariables<T>& known,
+                                               bool full) const {
+    const Vector3<Body, T>& cg = mass.center_of_mass;
+    Vector3<Body, T> moment = rates.thrust_moment - cross(cg, rates.thrust);
+    const T nan = T(std::numeric_limits<double>::quiet_NaN());
+    std::array<T, 3> c{nan, nan, nan};
+    if (active.stage.moments) {
+      const AerodynamicMoments<T>& aero = *active.stage.moments;
+      c = aero.coefficients(known);
+      moment += aero.moment(c, known.dynamic_pressure) +
+                cross(Vector3<Body, T>(aero.reference_point() - cg), rates.aerodynamic);
+    }
+    if (full) {
+      known.roll_moment_coefficient = c[0];
+      known.pitch_moment_coefficient = c[1];
+      known.yaw_moment_coefficient = c[2];
+      known.roll_moment = moment.x();
+      known.pitch_moment = moment.y();
+      known.yaw_moment = moment.z();
+    }
+    return moment;
+  }
+
+  /// The derivative under gravity alone (within the ground constraint), with no mass flow and no
+  /// moment.
+  State free_motion(const Data& active, const State& x, const MassPropertiesAt<T>& mass) const {
     Vector3<Eci, T> gravity = environment_.gravity().acceleration(x.position);
     constrain(active.constraint, environment_.planet(), x.position, x.velocity, gravity);
     return {x.velocity,
@@ -215,7 +341,7 @@ class RigidBody6 {
             T(0),
             T(0),
             unit(x.attitude).derivative(x.body_rates),
-            body_acceleration(x.body_rates)};
+            torque_free_acceleration(x.body_rates, mass)};
   }
 
   /// `q / |q|`, unchecked: a collapsed quaternion gives a non-finite derivative, which the step
@@ -224,10 +350,19 @@ class RigidBody6 {
     return Quaternion<Body, Eci, T>(typename State::Coefficients(q / q.norm()));
   }
 
-  /// Euler's equations without moments: `domega/dt = I^-1 (-omega x I omega)`.
-  Vector3<Body, T> body_acceleration(const Vector3<Body, T>& omega) const {
-    const Vector3<Body, T> momentum(start_.inertia * omega.components());
-    return Vector3<Body, T>(inverse_inertia_ * (-cross(omega, momentum)).components());
+  /// Euler's equations (seed eq. 27): `domega/dt = I^-1 (M - omega x I omega - I' omega)` with
+  /// `I' = dI/dm dm/dt`.
+  static Vector3<Body, T> body_acceleration(const Vector3<Body, T>& omega, const Vector3<Body, T>& moment,
+                                            const MassPropertiesAt<T>& mass, const T& mass_rate) {
+    Eigen::Matrix<T, 3, 1> torque = moment.components();
+    if (mass.varies) torque -= (mass.inertia_per_mass * omega.components()) * mass_rate;
+    return torque_free_acceleration(omega, mass) + Vector3<Body, T>(mass.inverse_inertia * torque);
+  }
+
+  /// Euler's equations without a moment or a varying inertia: `domega/dt = I^-1 (-omega x I omega)`.
+  static Vector3<Body, T> torque_free_acceleration(const Vector3<Body, T>& omega, const MassPropertiesAt<T>& mass) {
+    const Vector3<Body, T> momentum(mass.inertia * omega.components());
+    return Vector3<Body, T>(mass.inverse_inertia * (-cross(omega, momentum)).components());
   }
 
   /// d|A_s|/dt along the motion `f`, the attitude moving with it.
@@ -250,7 +385,7 @@ class RigidBody6 {
 
   Environment environment_;
   RigidBodyStart<T> start_;
-  Eigen::Matrix<T, 3, 3> inverse_inertia_;
+  Autopilot autopilot_;
 };
 
 }  // namespace post

@@ -27,6 +27,7 @@
 #include "post/dynamics/model_piece.hpp"
 #include "post/dynamics/phase_data.hpp"
 #include "post/dynamics/rate_along.hpp"
+#include "post/dynamics/rotation_variables.hpp"
 #include "post/dynamics/state3.hpp"
 #include "post/dynamics/steering_by_equations.hpp"
 #include "post/planet/concepts.hpp"
@@ -206,6 +207,7 @@ class Translational3 {
     if (Full) environment_.pointing_variables(active, t, x.position, C_body_eci, known);
     const TranslationalRates<T> rates =
         assemble_forces(environment_, active, x, v_air, C_body_eci, throttle_given, known, Full);
+    if (Full) steered_rotation_variables(active.stage, x.mass, C_body_eci, x.position, known);
     const bool heats = kHeating && active.heats;
     State derivative{x.velocity, rates.acceleration, -rates.mass_flow};
     if (heats) {

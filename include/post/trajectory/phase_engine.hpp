@@ -269,6 +269,7 @@ void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& 
     }
   }
   run.x = dynamics_.at_event(run.x);
+  if constexpr (requires { dynamics_.check_phase(run.active); }) dynamics_.check_phase(run.active);
   if constexpr (D::steers_attitude) {
     FlightVariables<T> start;
     dynamics_.variables_before_attitude(run.active, run.t, run.x, start);

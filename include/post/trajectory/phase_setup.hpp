@@ -50,6 +50,7 @@ void set_engines(PhaseData<T, Models>& active) {
                      "give at most 15 engines per phase, as POST allows");
   }
   active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
+  active.rocket_vacuum_moment = active.rocket_exit_area_moment = Vector3<Body, T>();
   active.rocket_thrust_sum = active.rocket_exit_area_sum = active.rocket_mass_flow = T(0);
   active.air_breathing_count = active.tabulated_rocket_count = 0;
   if constexpr (Models::has_engines) {
@@ -58,8 +59,10 @@ void set_engines(PhaseData<T, Models>& active) {
           [&](const auto& engine) {
             const Vector3<Body, T> u = engine.validate().direction();
             active.thrust_direction[e] = u;
+            active.gimbal_point[e] = engine.gimbal_point;
             if constexpr (std::same_as<std::decay_t<decltype(engine)>, RocketEngine<T>>) {
               active.rocket_exit_area += u * engine.exit_area;
+              active.rocket_exit_area_moment += cross(engine.gimbal_point, u) * engine.exit_area;
               active.rocket_exit_area_sum += engine.exit_area;
               if (engine.tabulated()) {
                 const auto argument = [](const std::optional<PerformanceTable<T>>& table, const char* use) {
@@ -70,6 +73,7 @@ void set_engines(PhaseData<T, Models>& active) {
                     argument(engine.specific_impulse_table, "a rocket's specific impulse table in")};
               } else {
                 active.rocket_vacuum_thrust += u * engine.vacuum_thrust;
+                active.rocket_vacuum_moment += cross(engine.gimbal_point, u) * engine.vacuum_thrust;
                 active.rocket_thrust_sum += abs(engine.vacuum_thrust);
                 active.rocket_mass_flow += engine.mass_flow(T(1));
               }
@@ -93,6 +97,7 @@ bool burns(const PhaseData<T, Models>& active) {
 template <Scalar T, class Models>
 void cut_engines(PhaseData<T, Models>& active) {
   active.rocket_vacuum_thrust = active.rocket_exit_area = Vector3<Body, T>();
+  active.rocket_vacuum_moment = active.rocket_exit_area_moment = Vector3<Body, T>();
   active.rocket_thrust_sum = active.rocket_exit_area_sum = active.rocket_mass_flow = T(0);
   active.air_breathing_count = active.tabulated_rocket_count = 0;
 }
@@ -173,8 +178,13 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
   }
   const auto* coefficients =
       active.stage.aerodynamics ? model_if<CoefficientAerodynamics<T>>(*active.stage.aerodynamics) : nullptr;
-  active.aerodynamics_need_wind_angles = coefficients && (coefficients->uses(&FlightVariables<T>::sideslip_angle) ||
-                                                          coefficients->uses(&FlightVariables<T>::bank_angle));
+  const auto& moments = active.stage.moments;
+  const auto reads_wind_angles = [&](const auto& model) {
+    return model.uses(&FlightVariables<T>::sideslip_angle) || model.uses(&FlightVariables<T>::bank_angle);
+  };
+  active.aerodynamics_need_wind_angles =
+      (coefficients && (coefficients->axes() == CoefficientAxes::wind || reads_wind_angles(*coefficients))) ||
+      (moments && reads_wind_angles(*moments));
   if (input.jettison_mass && input.jettison_mass_fraction) {
     throw InputError("the phase gives both a jettison mass and a jettison mass-fraction table", "give one of them");
   }
@@ -264,7 +274,8 @@ DictionaryReads dictionary_reads(const PhaseData<T, Models>& active, bool guided
   const auto* coefficients =
       active.stage.aerodynamics ? model_if<CoefficientAerodynamics<T>>(*active.stage.aerodynamics) : nullptr;
   for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>) {
-    if ((coefficients && coefficients->uses(info.field)) || active.heating.uses(info.field))
+    if ((coefficients && coefficients->uses(info.field)) ||
+        (active.stage.moments && active.stage.moments->uses(info.field)) || active.heating.uses(info.field))
       add_read(reads, info.field);
   }
   if (active.acceleration_steering) {

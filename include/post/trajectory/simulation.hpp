@@ -24,10 +24,11 @@ template <Atmosphere A, class G = ZonalGravity<typename A::scalar>, WindModel W 
 using Simulator = PhaseEngine<Translational3<A, G, W, Guide, Models>>;
 
 /// \brief A 6DOF simulator (`RigidBody6`): the same phases, events and integrators with the
-/// attitude integrated. Constructed from a planet, the atmosphere, the launch site, the gravity,
-/// the wind and the rigid body's `RigidBodyStart`.
+/// attitude integrated, and an autopilot `Pilot` (none by default, `AttitudeAutopilot`) that
+/// tracks the phases' steering. Constructed from a planet, the atmosphere, the launch site, the
+/// gravity, the wind, the rigid body's `RigidBodyStart` and optionally the autopilot.
 template <Atmosphere A, class G = ZonalGravity<typename A::scalar>, WindModel W = NoWind<typename A::scalar>,
-          class Models = AllModels>
-using RigidBodySimulator = PhaseEngine<RigidBody6<A, G, W, Models>>;
+          class Models = AllModels, class Pilot = NoAutopilot>
+using RigidBodySimulator = PhaseEngine<RigidBody6<A, G, W, Models, Pilot>>;
 
 }  // namespace post

@@ -40,6 +40,21 @@ Vector3<Body, T> aerodynamic_force(const T& dynamic_pressure, const T& reference
   return {-qs * c.axial, qs * side, -qs * c.normal};
 }
 
+/// \brief `F_B = q S (-C_D x_w + C_Y y_w - C_L z_w)` (N, body axes): the wind axes' unit vectors
+/// in body axes at angle of attack `alpha` and sideslip `beta` (rad) are the columns of
+/// `C_body_wind = R2(alpha) R3(-beta)`: `x_w = (cos a cos b, sin b, sin a cos b)` along the
+/// air-relative velocity, `y_w = (-cos a sin b, cos b, -sin a sin b)`, `z_w = (-sin a, 0, cos a)`.
+template <Scalar T>
+Vector3<Body, T> wind_axes_force(const T& dynamic_pressure, const T& reference_area, const T& drag, const T& lift,
+                                 const T& side, const T& alpha, const T& beta) {
+  using std::cos;
+  using std::sin;
+  const T qs = dynamic_pressure * reference_area;
+  const T ca = cos(alpha), sa = sin(alpha), cb = cos(beta), sb = sin(beta);
+  return {qs * (-drag * ca * cb - side * ca * sb + lift * sa), qs * (-drag * sb + side * cb),
+          qs * (-drag * sa * cb - side * sa * sb - lift * ca)};
+}
+
 /// \brief Throws `InputError` unless the reference area (m^2) is positive and finite.
 template <Scalar T>
 const T& validated_reference_area(const T& reference_area) {

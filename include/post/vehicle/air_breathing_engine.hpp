@@ -29,10 +29,12 @@ struct EngineConditions {
 namespace detail {
 
 template <Scalar T>
-void require_usable_incidences(const T& pitch_incidence, const T& yaw_incidence, const std::string& engine) {
+void require_usable_incidences(const T& pitch_incidence, const T& yaw_incidence, const Vector3<Body, T>& gimbal_point,
+                               const std::string& engine) {
   using std::isfinite;
-  if (!(isfinite(pitch_incidence) && isfinite(yaw_incidence))) {
-    throw InputError(engine + " has non-finite incidence angles", "give finite incidences in rad");
+  if (!(isfinite(pitch_incidence) && isfinite(yaw_incidence) && gimbal_point.components().allFinite())) {
+    throw InputError(engine + " has non-finite incidence angles or gimbal point",
+                     "give finite incidences in rad and the gimbal point in m");
   }
 }
 
@@ -51,6 +53,9 @@ struct Turbojet {
   T yaw_incidence{};                       ///< rad
   T sea_level_pressure = T(101325.0);      ///< p_sl, Pa (U.S. Standard Atmosphere 1962)
   T sea_level_temperature = T(288.15);     ///< T_sl, K
+  /// The thrust's point of application (its gimbal point) in the vehicle reference frame, m:
+  /// 6DOF's thrust moment is `(r_e - r_cg) x F_e`.
+  Vector3<Body, T> gimbal_point;
 
   Vector3<Body, T> direction() const { return thrust_direction(pitch_incidence, yaw_incidence); }
 
@@ -75,7 +80,7 @@ struct Turbojet {
               << sea_level_temperature << " K are not both positive and finite";
       throw InputError(problem.str(), "give the planet's sea-level pressure and temperature");
     }
-    detail::require_usable_incidences(pitch_incidence, yaw_incidence, "the turbojet");
+    detail::require_usable_incidences(pitch_incidence, yaw_incidence, gimbal_point, "the turbojet");
     return *this;
   }
 };
@@ -91,6 +96,9 @@ struct Ramjet {
   T reference_area{};              ///< A, m^2
   T pitch_incidence{};             ///< rad
   T yaw_incidence{};               ///< rad
+  /// The thrust's point of application (its gimbal point) in the vehicle reference frame, m:
+  /// 6DOF's thrust moment is `(r_e - r_cg) x F_e`.
+  Vector3<Body, T> gimbal_point;
 
   Vector3<Body, T> direction() const { return thrust_direction(pitch_incidence, yaw_incidence); }
 
@@ -112,7 +120,7 @@ struct Ramjet {
       problem << "the ramjet's reference area " << reference_area << " m^2 is not positive";
       throw InputError(problem.str(), "give the area its thrust coefficient refers to, in m^2");
     }
-    detail::require_usable_incidences(pitch_incidence, yaw_incidence, "the ramjet");
+    detail::require_usable_incidences(pitch_incidence, yaw_incidence, gimbal_point, "the ramjet");
     return *this;
   }
 };

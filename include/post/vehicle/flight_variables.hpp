@@ -171,6 +171,42 @@ struct VelocityLossVariables {
                            (T, relative_gravity_loss));                 // Earth-relative, centrifugal included
 };
 
+/// \brief The rotation of the body (6DOF, dynamics/rigid_body6.hpp): its rates, the relative
+/// Euler angles, the moment coefficients and moments, the mass properties. 3DOF fills the relative
+/// Euler angles from its steered attitude and, where its stage gives them, the mass properties and
+/// the moment coefficients (the rates NaN); the rates and moments are NaN.
+template <Scalar T>
+struct RotationVariables {
+  BOOST_HANA_DEFINE_STRUCT(RotationVariables, (T, body_roll_rate),  // rad/s, p: body rates relative to ECI
+                           (T, body_pitch_rate),                    // rad/s, q
+                           (T, body_yaw_rate),                      // rad/s, r
+                           (T, relative_roll_rate),                 // rad/s, relative to the turning planet
+                           (T, relative_pitch_rate),                // rad/s
+                           (T, relative_yaw_rate),                  // rad/s
+                           (T, nondimensional_roll_rate),           // -, p_R b / (2 V_A)
+                           (T, nondimensional_pitch_rate),          // -, q_R c / (2 V_A)
+                           (T, nondimensional_yaw_rate),            // -, r_R b / (2 V_A)
+                           (T, relative_yaw),                       // rad, 3-2-1 from north-east-down
+                           (T, relative_pitch),                     // rad
+                           (T, relative_roll),                      // rad
+                           (T, roll_moment_coefficient),            // -, C_l about the reference point
+                           (T, pitch_moment_coefficient),           // -, C_m
+                           (T, yaw_moment_coefficient),             // -, C_n
+                           (T, roll_moment),                        // N m, total about the centre of mass
+                           (T, pitch_moment),                       // N m
+                           (T, yaw_moment),                         // N m
+                           (T, center_of_mass_x),                   // m, vehicle reference frame
+                           (T, center_of_mass_y),                   // m
+                           (T, center_of_mass_z),                   // m
+                           (T, inertia_xx),                         // kg m^2 (seed eq. 11)
+                           (T, inertia_yy),                         // kg m^2
+                           (T, inertia_zz),                         // kg m^2
+                           (T, inertia_xy),                         // kg m^2, integral of x y dm
+                           (T, inertia_xz),                         // kg m^2
+                           (T, inertia_yz),                         // kg m^2
+                           (T, attitude_error));                    // rad, the autopilot's from the command
+};
+
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
 /// motion. Its parts are reflected (Boost.Hana, at most 39 fields each), so the names are checked
 /// against `kFlightVariableInfo`.
@@ -178,7 +214,8 @@ template <Scalar T>
 struct FlightVariables : VariablesBeforeAttitude<T>,
                          VariablesAfterAttitude<T>,
                          OrbitVariables<T>,
-                         VelocityLossVariables<T> {};
+                         VelocityLossVariables<T>,
+                         RotationVariables<T> {};
 
 /// \brief A dictionary variable as a handle: its field.
 template <Scalar T>
@@ -201,7 +238,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 104> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 132> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"reorientation_time_left", "", Dimension::time, &FlightVariables<T>::reorientation_time_left},
@@ -308,6 +345,34 @@ inline constexpr std::array<FlightVariableInfo<T>, 104> kFlightVariableInfo{{
      true},
     {"relative_drag_loss", "", Dimension::speed, &FlightVariables<T>::relative_drag_loss, true, false, true},
     {"relative_gravity_loss", "", Dimension::speed, &FlightVariables<T>::relative_gravity_loss, true, false, true},
+    {"body_roll_rate", "", Dimension::angular_rate, &FlightVariables<T>::body_roll_rate, false},
+    {"body_pitch_rate", "", Dimension::angular_rate, &FlightVariables<T>::body_pitch_rate, false},
+    {"body_yaw_rate", "", Dimension::angular_rate, &FlightVariables<T>::body_yaw_rate, false},
+    {"relative_roll_rate", "", Dimension::angular_rate, &FlightVariables<T>::relative_roll_rate, false},
+    {"relative_pitch_rate", "", Dimension::angular_rate, &FlightVariables<T>::relative_pitch_rate, false},
+    {"relative_yaw_rate", "", Dimension::angular_rate, &FlightVariables<T>::relative_yaw_rate, false},
+    {"nondimensional_roll_rate", "", Dimension::dimensionless, &FlightVariables<T>::nondimensional_roll_rate, false},
+    {"nondimensional_pitch_rate", "", Dimension::dimensionless, &FlightVariables<T>::nondimensional_pitch_rate, false},
+    {"nondimensional_yaw_rate", "", Dimension::dimensionless, &FlightVariables<T>::nondimensional_yaw_rate, false},
+    {"relative_yaw", "YAWR", Dimension::angle, &FlightVariables<T>::relative_yaw, false},
+    {"relative_pitch", "PITR", Dimension::angle, &FlightVariables<T>::relative_pitch, false},
+    {"relative_roll", "ROLR", Dimension::angle, &FlightVariables<T>::relative_roll, false},
+    {"roll_moment_coefficient", "", Dimension::dimensionless, &FlightVariables<T>::roll_moment_coefficient, false},
+    {"pitch_moment_coefficient", "", Dimension::dimensionless, &FlightVariables<T>::pitch_moment_coefficient, false},
+    {"yaw_moment_coefficient", "", Dimension::dimensionless, &FlightVariables<T>::yaw_moment_coefficient, false},
+    {"roll_moment", "", Dimension::moment, &FlightVariables<T>::roll_moment, false},
+    {"pitch_moment", "", Dimension::moment, &FlightVariables<T>::pitch_moment, false},
+    {"yaw_moment", "", Dimension::moment, &FlightVariables<T>::yaw_moment, false},
+    {"center_of_mass_x", "", Dimension::length, &FlightVariables<T>::center_of_mass_x, false},
+    {"center_of_mass_y", "", Dimension::length, &FlightVariables<T>::center_of_mass_y, false},
+    {"center_of_mass_z", "", Dimension::length, &FlightVariables<T>::center_of_mass_z, false},
+    {"inertia_xx", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_xx, false},
+    {"inertia_yy", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_yy, false},
+    {"inertia_zz", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_zz, false},
+    {"inertia_xy", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_xy, false},
+    {"inertia_xz", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_xz, false},
+    {"inertia_yz", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_yz, false},
+    {"attitude_error", "", Dimension::angle, &FlightVariables<T>::attitude_error, false},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.

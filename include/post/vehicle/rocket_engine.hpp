@@ -48,6 +48,9 @@ struct RocketEngine {
   T yaw_incidence{};                                          ///< dy, rad
   std::optional<PerformanceTable<T>> vacuum_thrust_table;     ///< T_vac, N: >= 0 at its breakpoints
   std::optional<PerformanceTable<T>> specific_impulse_table;  ///< Isp_vac, s: > 0 at its breakpoints
+  /// The thrust's point of application (its gimbal point) in the vehicle reference frame, m:
+  /// 6DOF's thrust moment is `(r_e - r_cg) x F_e`.
+  Vector3<Body, T> gimbal_point;
 
   /// \brief True when the thrust or the specific impulse is a table.
   bool tabulated() const { return vacuum_thrust_table || specific_impulse_table; }
@@ -100,13 +103,16 @@ struct RocketEngine {
     if (specific_impulse_table) check(*specific_impulse_table, false, "specific impulse", "s");
     if (!((vacuum_thrust_table || (T(0) < vacuum_thrust && isfinite(vacuum_thrust))) &&
           (specific_impulse_table || (T(0) < vacuum_specific_impulse && isfinite(vacuum_specific_impulse))) &&
-          !(exit_area < T(0)) && isfinite(exit_area) && isfinite(pitch_incidence) && isfinite(yaw_incidence))) {
+          !(exit_area < T(0)) && isfinite(exit_area) && isfinite(pitch_incidence) && isfinite(yaw_incidence) &&
+          gimbal_point.components().allFinite())) {
       std::ostringstream problem;
       problem << "engine with vacuum thrust " << vacuum_thrust << " N, Isp " << vacuum_specific_impulse
               << " s, exit area " << exit_area << " m^2 and incidences " << pitch_incidence << ", " << yaw_incidence
-              << " rad";
+              << " rad, gimbal point (" << gimbal_point.x() << ", " << gimbal_point.y() << ", " << gimbal_point.z()
+              << ") m";
       throw InputError(problem.str() + " is not usable",
-                       "give a positive vacuum thrust and Isp, a non-negative exit area and finite incidences");
+                       "give a positive vacuum thrust and Isp, a non-negative exit area, finite incidences and a "
+                       "finite gimbal point");
     }
     return *this;
   }
