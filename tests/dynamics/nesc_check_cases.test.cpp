@@ -52,7 +52,8 @@ TEST_CASE("case 2, tumbling brick: the rotational equations within the majority'
 }
 
 TEST_CASE("case 6, sphere with drag over the turning ellipsoid: inside the tools' spread") {
-  const auto& end = example::nesc::fly(6).points.back();
+  const auto flown = example::nesc::fly(6);
+  const auto& end = flown.points.back();
   CHECK(end.altitude_ft >= 16283.8);
   CHECK(end.altitude_ft <= 16284.7);
   CHECK(end.v_down_fps >= 863.97);

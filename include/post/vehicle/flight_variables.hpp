@@ -172,9 +172,10 @@ struct VelocityLossVariables {
 };
 
 /// \brief The rotation of the body (6DOF, dynamics/rigid_body6.hpp): its rates, the relative
-/// Euler angles, the moment coefficients and moments, the mass properties. 3DOF fills the relative
-/// Euler angles from its steered attitude and, where its stage gives them, the mass properties and
-/// the moment coefficients (the rates NaN); the rates and moments are NaN.
+/// Euler angles, the moment coefficients and moments, the mass properties and the autopilot's
+/// attitude error. 3DOF fills the relative Euler angles from its steered attitude and, where its
+/// stage gives them, the mass properties and the moment coefficients; its rates, moments and
+/// attitude error are NaN.
 template <Scalar T>
 struct RotationVariables {
   BOOST_HANA_DEFINE_STRUCT(RotationVariables, (T, body_roll_rate),  // rad/s, p: body rates relative to ECI
