@@ -2,8 +2,9 @@
 // ../shared/reference/nesc-6dof-check-cases.md describes them.
 #include "../nesc_check_cases_case.hpp"
 
+#include "../english_units.hpp"
+
 #include <post/core/error.hpp>
-#include <post/core/units.hpp>
 #include <post/planet/planet_frames.hpp>
 #include <post/planet/point_mass_gravity.hpp>
 #include <post/planet/us_standard_1962.hpp>
@@ -18,10 +19,10 @@
 namespace example::nesc {
 namespace {
 
-constexpr post::UnitConstants kUnits{};
-constexpr double kFoot = kUnits.meters_per_foot;
-const double kSlug = kUnits.kilograms_per_slug();
-const double kSlugFoot2 = kSlug * kFoot * kFoot;  // kg m^2
+using english::kFoot;
+using english::kSquareFoot;
+const double kSlug = english::kUnits.kilograms_per_slug();
+const double kSlugFoot2 = kSlug * kSquareFoot;  // kg m^2
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 /// Gravitation from GM and J2 only, on the aerodynamics the cases use (coefficient sums), with
@@ -64,7 +65,7 @@ Stage sphere(double drag) {
           std::nullopt,
           post::MassProperties<>({}, post::inertia_tensor(3.6 * kSlugFoot2, 3.6 * kSlugFoot2, 3.6 * kSlugFoot2))};
   if (drag > 0.0) {
-    s.aerodynamics = post::CoefficientAerodynamics<>(post::CoefficientAxes::wind, 0.1963495 * kFoot * kFoot,
+    s.aerodynamics = post::CoefficientAerodynamics<>(post::CoefficientAxes::wind, 0.1963495 * kSquareFoot,
                                                      {{post::Table<0>(drag), {}, ""}}, {});
   }
   return s;
@@ -84,7 +85,7 @@ Stage brick(bool damping) {
       return std::vector<post::CoefficientTerm<>>{{post::Table<0>(-1.0), {}, rate}};
     };
     s.moments =
-        post::AerodynamicMoments<>(0.22222 * kFoot * kFoot, {0.33333 * kFoot, 0.66667 * kFoot, 0.33333 * kFoot}, {},
+        post::AerodynamicMoments<>(0.22222 * kSquareFoot, {0.33333 * kFoot, 0.66667 * kFoot, 0.33333 * kFoot}, {},
                                    derivative("nondimensional_roll_rate"), derivative("nondimensional_pitch_rate"),
                                    derivative("nondimensional_yaw_rate"));
   }
