@@ -11,8 +11,12 @@
 //   POST's far guess) run 1000 times in one process (50 under --quick): the distinct answers
 //   (controls, objective, iterations and trajectories, compared bit for bit) must be 1, since
 //   nothing may leak from one run to the next.
+// - RATIO sixdof_entry_wall_vs_6d_post: the seed's Example 6 (examples/sixdof_entry_case.hpp), the
+//   6DOF Shuttle entry, its wall time (the best of 5) over 6D POST's, which ran at about three
+//   times real time (limit 1); the real-time factor in the details.
 // --quick runs shorter cases; --check makes a FAIL exit non-zero.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +26,7 @@
 
 #include "../examples/ascent_optimization_case.hpp"
 #include "../examples/entry_targeting_case.hpp"
+#include "../examples/sixdof_entry_case.hpp"
 #include "ratio.hpp"
 
 namespace {
@@ -139,6 +144,19 @@ void repeated_example_1(post::bench::Report& report) {
   report.count("example1_distinct_answers", distinct, 1);
 }
 
+void sixdof_entry(post::bench::Report& report) {
+  double best = 1e300, flown = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const auto begin = std::chrono::steady_clock::now();
+    const auto flight = example::sixdof_entry::fly();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+    flown = flight.points.back().time_s - flight.points.front().time_s;
+  }
+  char details[160];
+  std::snprintf(details, sizeof details, "real_time_factor=%.0f flight_s=%.1f wall_s=%.4f", flown / best, flown, best);
+  report.reported_ratio("sixdof_entry_wall_vs_6d_post", best / (flown / 3.0), 1.0, details);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,5 +164,6 @@ int main(int argc, char** argv) {
   long_runs(report);
   study(report);
   repeated_example_1(report);
+  sixdof_entry(report);
   return report.exit_code();
 }

@@ -7,7 +7,7 @@ add_library(post_example_parts STATIC
   compiled_once/least_squares_solution.cpp compiled_once/least_squares_projection.cpp
   compiled_once/ascent_optimization.cpp compiled_once/entry_optimization.cpp compiled_once/orbit_optimization.cpp
   compiled_once/decomposition.cpp
-  compiled_once/entry_targeting.cpp compiled_once/nesc_check_cases.cpp
+  compiled_once/entry_targeting.cpp compiled_once/nesc_check_cases.cpp compiled_once/sixdof_entry.cpp
   ssto_entry_study.cpp)
 target_link_libraries(post_example_parts PUBLIC post_example_simulators PRIVATE post_project_options)
 
@@ -17,7 +17,7 @@ endif()
 
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
-    ssto_entry orbital_elements transtage_transfer geostationary_decomposition nesc_check_cases)
+    ssto_entry orbital_elements transtage_transfer geostationary_decomposition nesc_check_cases sixdof_entry)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
@@ -79,6 +79,13 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_nesc_check_cases_files
     COMMAND nesc_check_cases --output-dir ${CMAKE_CURRENT_BINARY_DIR}/nesc_check_cases_output)
   set_tests_properties(example_nesc_check_cases_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*cases.csv")
+  # Example 6 reaches the terminal area's 2500 ft/s (the end event, to the event tolerance).
+  add_test(NAME example_sixdof_entry_json COMMAND sixdof_entry --json)
+  set_tests_properties(example_sixdof_entry_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"relative_speed_fps\": (2499\\.9999|2500[,.])")
+  add_test(NAME example_sixdof_entry_files
+    COMMAND sixdof_entry --output-dir ${CMAKE_CURRENT_BINARY_DIR}/sixdof_entry_output)
+  set_tests_properties(example_sixdof_entry_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*entry.csv")
   add_test(NAME example_entry_targeting_json COMMAND entry_targeting --json)
   set_tests_properties(example_entry_targeting_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\": \"converged\"")
   add_test(NAME example_cruise_point_performance_json COMMAND cruise_point_performance --json)

@@ -3,6 +3,7 @@
 /// \brief Everything in post/core: scalars, frames, vectors, rotations, units, tables, errors.
 
 #include "post/core/body_reference.hpp"
+#include "post/core/counter_random.hpp"
 #include "post/core/error.hpp"
 #include "post/core/euler.hpp"
 #include "post/core/frames.hpp"

@@ -3,10 +3,14 @@
 /// \brief Everything in post/dynamics: the equations of motion (3DOF and 6DOF), their state, the
 /// flight environment, the force assembly and the phase data they read.
 
+#include "post/dynamics/actuator.hpp"
 #include "post/dynamics/attitude.hpp"
+#include "post/dynamics/attitude_autopilot.hpp"
 #include "post/dynamics/attitude_frames.hpp"
 #include "post/dynamics/body_pointing.hpp"
 #include "post/dynamics/concepts.hpp"
+#include "post/dynamics/flight_control.hpp"
+#include "post/dynamics/flight_control_system.hpp"
 #include "post/dynamics/flight_environment.hpp"
 #include "post/dynamics/flight_path_rates.hpp"
 #include "post/dynamics/force_assembly.hpp"
@@ -17,7 +21,9 @@
 #include "post/dynamics/phase_data.hpp"
 #include "post/dynamics/range_reference.hpp"
 #include "post/dynamics/rate_along.hpp"
+#include "post/dynamics/rate_sensor.hpp"
 #include "post/dynamics/rigid_body6.hpp"
+#include "post/dynamics/rotation_variables.hpp"
 #include "post/dynamics/state3.hpp"
 #include "post/dynamics/state6.hpp"
 #include "post/dynamics/steering_by_equations.hpp"

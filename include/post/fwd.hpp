@@ -150,6 +150,8 @@ struct VelocityLossVariables;
 template <Scalar T = double>
 struct RotationVariables;
 template <Scalar T = double>
+struct ControlVariables;
+template <Scalar T = double>
 struct FlightVariables;
 template <Scalar T = double>
 struct FlightVariableInfo;
@@ -169,13 +171,17 @@ template <Scalar T = double, class Models = AllModels>
 struct Aeroheating;
 template <Scalar T = double, class Models = AllModels>
 struct Stage;
+template <Scalar T = double>
+struct ReactionJet;
+template <Scalar T = double>
+struct JetEffect;
 
 // dynamics/
 template <Scalar T = double>
 struct LaunchSite;
 template <Scalar T = double, class Losses = NoVelocityLosses>
 struct State3;
-template <Scalar T = double>
+template <Scalar T = double, std::size_t K = 0>
 struct State6;
 template <Scalar T = double>
 struct GuidanceInput;
@@ -185,6 +191,14 @@ template <Scalar T = double>
 struct RigidBodyStart;
 template <Scalar T = double>
 struct AttitudeAutopilot;
+template <Scalar T = double>
+struct Actuator;
+template <Scalar T = double>
+struct RateGyro;
+template <Scalar T = double>
+struct AttitudeRateLaw;
+template <Scalar T = double>
+struct Effector;
 template <Scalar T = double, class Models = AllModels>
 struct PhaseData;
 

@@ -17,10 +17,11 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   constexpr auto kPointing = hana::keys(post::PointingVariables<>{});
   constexpr auto kLosses = hana::keys(post::VelocityLossVariables<>{});
   constexpr auto kRotation = hana::keys(post::RotationVariables<>{});
+  constexpr auto kControl = hana::keys(post::ControlVariables<>{});
   static_assert(decltype(hana::size(kBefore))::value + decltype(hana::size(kAfter))::value +
                     decltype(hana::size(kConic))::value + decltype(hana::size(kSky))::value +
                     decltype(hana::size(kPointing))::value + decltype(hana::size(kLosses))::value +
-                    decltype(hana::size(kRotation))::value ==
+                    decltype(hana::size(kRotation))::value + decltype(hana::size(kControl))::value ==
                 post::kFlightVariableInfo<>.size());
   std::size_t i = 0;
   const auto check = [&](auto key, bool before_attitude, bool orbit, bool loss = false) {
@@ -38,6 +39,7 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
   hana::for_each(kPointing, [&](auto key) { check(key, false, true); });
   hana::for_each(kLosses, [&](auto key) { check(key, true, false, true); });
   hana::for_each(kRotation, [&](auto key) { check(key, false, false); });
+  hana::for_each(kControl, [&](auto key) { check(key, false, false); });
 }
 
 TEST_CASE("names and POST's short names resolve to the same field; unknown names are refused") {

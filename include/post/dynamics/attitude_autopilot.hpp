@@ -5,7 +5,9 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 
 #include "post/core/error.hpp"
@@ -13,7 +15,9 @@
 #include "post/core/rotation.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
+#include "post/dynamics/flight_control.hpp"
 #include "post/fwd.hpp"
+#include "post/vehicle/flight_variables.hpp"
 #include "post/vehicle/mass_properties.hpp"
 
 namespace post {
@@ -44,9 +48,13 @@ Vector3<Body, T> attitude_error(const Rotation<Body, Eci, T>& C_command_eci, con
 /// cancelling the gyroscopic and inertia-rate terms and the vehicle's own moment `M`, with `phi`
 /// the `attitude_error` and `omega` the body rates relative to the inertial frame (the commanded
 /// attitude's own rate is not fed forward: a steering law turning at rate `rho` is followed with
-/// the steady lag `2 zeta rho / w_n`). Per axis: roll (x), pitch (y), yaw (z).
+/// the steady lag `2 zeta rho / w_n`). Per axis: roll (x), pitch (y), yaw (z). A `FlightControl`
+/// without states or effectors; its channel commands in the dictionary are the commanded moment
+/// (N m).
 template <Scalar T>
 struct AttitudeAutopilot {
+  static constexpr std::size_t states = 0;
+
   Vector3<Body, T> natural_frequency = Vector3<Body, T>(T(10), T(10), T(10));  ///< w_n, rad/s
   Vector3<Body, T> damping_ratio = Vector3<Body, T>(T(0.7), T(0.7), T(0.7));   ///< zeta
 
@@ -78,6 +86,23 @@ struct AttitudeAutopilot {
     Eigen::Matrix<T, 3, 1> commanded = mass.inertia * acceleration + w.cross(mass.inertia * w) - moment.components();
     if (mass.varies) commanded += (mass.inertia_per_mass * w) * mass_rate;
     return Vector3<Body, T>(commanded);
+  }
+
+  std::array<T, 0> initial_controls() const { return {}; }
+
+  /// \brief No effectors: nothing acts before the forces.
+  ControlEffect<T> effect(const std::array<T, 0>&, const MassPropertiesAt<T>&, FlightVariables<T>&) const { return {}; }
+
+  /// \brief The commanded moment for `in`, recorded as the channel commands when `full`.
+  ControlResponse<T, 0> respond(const ControlInputs<T>& in, const std::array<T, 0>&, FlightVariables<T>& known,
+                                bool full) const {
+    const Vector3<Body, T> moment = command(in.attitude_error, in.body_rates, in.mass, in.mass_rate, in.moment);
+    if (full) {
+      known.roll_command = moment.x();
+      known.pitch_command = moment.y();
+      known.yaw_command = moment.z();
+    }
+    return {moment, {}};
   }
 };
 

@@ -204,6 +204,9 @@ class FlightEnvironment {
       f.tps_mass = active.heats ? active.heating.tps_mass(x.heat_load) : T(0);
     }
     if (all || reads.losses) loss_variables(x, f);
+    // Undeflected: a 6DOF flight control system sets them from its actuators after this.
+    if (all || reads.deflections)
+      f.aileron_deflection = f.elevator_deflection = f.rudder_deflection = f.flap_deflection = T(0);
     if (active.heats) {
       f.heat_rate = active.heating.heat_rate(f);
     } else if (all) {

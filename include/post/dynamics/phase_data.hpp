@@ -38,6 +38,7 @@ struct DictionaryReads {
   bool heat_totals = false;  ///< heat load, heating indicator, TPS mass
   bool orbit = false;        ///< the `OrbitVariables`: conic, radius, geodetic latitude, azimuths
   bool losses = false;       ///< the velocity losses
+  bool deflections = false;  ///< the control surfaces' deflections (zero unless a flight control system sets them)
 };
 
 /// \brief The data in force between two events.
@@ -135,6 +136,9 @@ void add_read(DictionaryReads& reads, FlightVariable<T> field) {
   if (field == &V::weight || field == &V::propellant_mass || field == &V::propellant_consumed ||
       field == &V::impulsive_delta_v || field == &V::payload_weight || field == &V::velocity_margin)
     reads.masses = true;
+  if (field == &V::aileron_deflection || field == &V::elevator_deflection || field == &V::rudder_deflection ||
+      field == &V::flap_deflection)
+    reads.deflections = true;
   if (field == &V::inertial_speed) reads.inertial_speed = true;
   if (field == &V::heat_load || field == &V::heating_indicator || field == &V::tps_mass) reads.heat_totals = true;
   for (const FlightVariableInfo<T>& info : kFlightVariableInfo<T>)

@@ -23,8 +23,10 @@
 #include "post/core/vector.hpp"
 #include "post/dynamics/attitude.hpp"
 #include "post/dynamics/attitude_autopilot.hpp"
+#include "post/dynamics/flight_control.hpp"
 #include "post/dynamics/flight_environment.hpp"
 #include "post/dynamics/force_assembly.hpp"
+#include "post/dynamics/ground_constraint.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/dynamics/model_piece.hpp"
 #include "post/dynamics/phase_data.hpp"
@@ -86,25 +88,37 @@ struct RigidBodyStart {
 /// `M_ref + (r_ref - r_cg) x F_A`. The equations use the unit quaternion `q / |q|`; the phase
 /// engine renormalizes the state's quaternion at every event (`at_event`). Each phase's stage
 /// must give its mass properties. A `Dynamics` (concepts.hpp). Without an autopilot (`NoAutopilot`)
-/// its phases do not steer; with an `AttitudeAutopilot` their steering laws command the attitude
-/// it tracks, adding its commanded moment to the vehicle's.
+/// its phases do not steer; with a `FlightControl` (an `AttitudeAutopilot`, a
+/// `FlightControlSystem`, a user's own) their steering laws are the guidance: they command the
+/// attitude the control tracks, through its commanded moment or its effectors (surface
+/// deflections the aerodynamic terms read, reaction-jet forces and moments), whose actuator
+/// states the state carries.
 template <Atmosphere A, class G = ZonalGravity<typename A::scalar>, WindModel W = NoWind<typename A::scalar>,
           class Models = AllModels, class Autopilot = NoAutopilot>
 requires GravityModel<G, typename A::scalar>
 class RigidBody6 {
+  static_assert(std::same_as<Autopilot, NoAutopilot> || FlightControl<Autopilot, typename A::scalar>,
+                "the autopilot must be NoAutopilot or model FlightControl (dynamics/flight_control.hpp)");
   static_assert(!Models::has_velocity_losses,
                 "the 6DOF state does not integrate the velocity losses: list IntegratedOutputs<VelocityLosses> in "
                 "a 3DOF simulator's model set");
 
  public:
   using scalar = typename A::scalar;
-  using State = State6<scalar>;
+  static constexpr bool kAutopilot = !std::same_as<Autopilot, NoAutopilot>;
+  /// The flight control's states (its actuators'), integrated with the vehicle's.
+  static constexpr std::size_t kControlStates = [] {
+    if constexpr (kAutopilot)
+      return std::size_t{Autopilot::states};
+    else
+      return std::size_t{0};
+  }();
+  using State = State6<scalar, kControlStates>;
   using models = Models;
   using Data = PhaseData<scalar, Models>;
   using Environment = FlightEnvironment<scalar, A, G, W>;
   /// The 3DOF models' piece and the mass-property table's interval.
   using Piece = std::pair<ModelPiece, int>;
-  static constexpr bool kAutopilot = !std::same_as<Autopilot, NoAutopilot>;
   /// The attitude is integrated: the phases' steering commands the autopilot, if there is one.
   static constexpr bool steers_attitude = kAutopilot;
   static constexpr bool has_guidance = false;
@@ -119,6 +133,7 @@ class RigidBody6 {
   const Planet<scalar>& planet() const { return environment_.planet(); }
   const LaunchSite<scalar>& site() const { return environment_.site(); }
   const RigidBodyStart<scalar>& start() const { return start_; }
+  const Autopilot& autopilot() const { return autopilot_; }
 
   /// \brief The same dynamics starting from `site`.
   RigidBody6 with_site(const LaunchSite<scalar>& site) const {
@@ -130,7 +145,7 @@ class RigidBody6 {
   const scalar& start_time() const { return environment_.site().time; }
 
   /// \brief The state at the start with mass `mass` (kg): as the launch site gives it, with the
-  /// start's attitude and body rates.
+  /// start's attitude and body rates and the flight control's initial states.
   State initial_state(const scalar& mass) const {
     const auto [r, v] = environment_.initial_position_velocity();
     State x;
@@ -144,6 +159,7 @@ class RigidBody6 {
     x.attitude = Quaternion<Body, Eci, T>::from_rotation(C_body_eci).coefficients();
     x.body_rates = start_.body_rates;
     if (start_.rates == StartRates::planet_relative) x.body_rates += C_body_eci * planet_angular_velocity(planet());
+    if constexpr (kAutopilot) x.controls = autopilot_.initial_controls();
     return x;
   }
 
@@ -208,7 +224,7 @@ class RigidBody6 {
   State evaluate(const Data& active, const T& t, const State& x, FlightVariables<T>& known) const {
     MassPropertiesAt<T> scratch;
     const MassPropertiesAt<T>& mass = active.stage.mass_properties->at(x.mass, scratch);
-    if constexpr (!Full && !kForces && !kHeating) {
+    if constexpr (!Full && !kForces && !kHeating && !kAutopilot) {
       if (!active.stage.moments) return free_motion(active, x, mass);  // gravity and the rotation alone
     }
     return forced<Full>(active, t, x, mass, known);
@@ -232,6 +248,8 @@ class RigidBody6 {
       mass_property_variables(mass, known);
     }
     rate_variables(active, x, C_body_eci, known);
+    ControlEffect<T> effect;
+    if constexpr (kAutopilot) effect = autopilot_.effect(x.controls, mass, known);
     const TranslationalRates<T> rates =
         assemble_forces<T, true>(environment_, active, x, v_air, C_body_eci, std::optional<T>(), known, Full);
     Vector3<Body, T> moment = moment_about_center_of_mass(active, rates, mass, known, Full);
@@ -240,16 +258,11 @@ class RigidBody6 {
     derivative.velocity = rates.acceleration;
     derivative.mass = -rates.mass_flow;
     if constexpr (kAutopilot) {
-      const Vector3<Body, T> phi = attitude_error(commanded_attitude(active, x, v_air, known), C_body_eci);
-      moment += autopilot_.command(phi, x.body_rates, mass, derivative.mass, moment);
-      if (Full) {
-        known.attitude_error = phi.norm();
-        known.roll_moment = moment.x();
-        known.pitch_moment = moment.y();
-        known.yaw_moment = moment.z();
-      }
+      controlled<Full>(active, t, x, v_air, C_body_eci, mass, rates, effect, known, moment, derivative);
     } else if (Full) {
-      known.attitude_error = T(std::numeric_limits<double>::quiet_NaN());
+      const T nan = T(std::numeric_limits<double>::quiet_NaN());
+      known.attitude_error = known.roll_command = known.pitch_command = known.yaw_command = nan;
+      known.reaction_control_thrust = nan;
     }
     derivative.attitude = q.derivative(x.body_rates);
     derivative.body_rates = body_acceleration(x.body_rates, moment, mass, derivative.mass);
@@ -263,6 +276,41 @@ class RigidBody6 {
           active.computes_load_rate ? load_rate(active, t, x, derivative) : T(std::numeric_limits<double>::quiet_NaN());
     }
     return derivative;
+  }
+
+  /// Adds the flight control's part to `moment` and `derivative`: its effectors' force (within
+  /// the ground constraint), moment and propellant flow, then its response to the guidance's
+  /// attitude error (a commanded moment, its states' rates); with `Full` the attitude error, the
+  /// total moment and the sensed acceleration with the jets' force go into `known`.
+  template <bool Full>
+  void controlled(const Data& active, const T& t, const State& x, const Vector3<Eci, T>& v_air,
+                  const Rotation<Body, Eci, T>& C_body_eci, const MassPropertiesAt<T>& mass,
+                  const TranslationalRates<T>& rates, const ControlEffect<T>& effect, FlightVariables<T>& known,
+                  Vector3<Body, T>& moment, State& derivative) const {
+    moment += effect.moment;
+    derivative.velocity += C_body_eci.inverse_times(effect.force) / x.mass;
+    constrain(active.constraint, environment_.planet(), x.position, x.velocity, derivative.velocity);
+    derivative.mass -= effect.mass_flow;
+    if (Full || active.computes_load_rate) {
+      const Vector3<Body, T> sensed = (rates.thrust + rates.aerodynamic + effect.force) / x.mass;
+      known.sensed_acceleration = sensed.norm();
+      if (Full) {
+        known.sensed_acceleration_x = sensed.x();
+        known.sensed_acceleration_y = sensed.y();
+        known.sensed_acceleration_z = sensed.z();
+      }
+    }
+    const Vector3<Body, T> phi = attitude_error(commanded_attitude(active, x, v_air, known), C_body_eci);
+    const ControlResponse<T, kControlStates> response = autopilot_.respond(
+        ControlInputs<T>{t, phi, x.body_rates, mass, derivative.mass, moment}, x.controls, known, Full);
+    moment += response.moment;
+    derivative.controls = response.state_rates;
+    if (Full) {
+      known.attitude_error = phi.norm();
+      known.roll_moment = moment.x();
+      known.pitch_moment = moment.y();
+      known.yaw_moment = moment.z();
+    }
   }
 
   /// The attitude the steering channels command: their angles from the dictionary `known` (the
@@ -341,7 +389,8 @@ class RigidBody6 {
             T(0),
             T(0),
             unit(x.attitude).derivative(x.body_rates),
-            torque_free_acceleration(x.body_rates, mass)};
+            torque_free_acceleration(x.body_rates, mass),
+            {}};
   }
 
   /// `q / |q|`, unchecked: a collapsed quaternion gives a non-finite derivative, which the step

@@ -42,8 +42,8 @@ void mass_property_variables(const MassPropertiesAt<T>& at, FlightVariables<T>& 
   f.inertia_yz = -at.inertia(1, 2);
 }
 
-/// \brief Sets every rotation variable to NaN: what an evaluation that does not compute them
-/// leaves.
+/// \brief Sets every rotation variable and the flight control system's commands and jet thrust
+/// to NaN: what an evaluation that does not compute them leaves.
 template <Scalar T>
 void clear_rotation_variables(FlightVariables<T>& f) {
   const T nan = T(std::numeric_limits<double>::quiet_NaN());
@@ -56,6 +56,7 @@ void clear_rotation_variables(FlightVariables<T>& f) {
   f.center_of_mass_x = f.center_of_mass_y = f.center_of_mass_z = nan;
   f.inertia_xx = f.inertia_yy = f.inertia_zz = f.inertia_xy = f.inertia_xz = f.inertia_yz = nan;
   f.attitude_error = nan;
+  f.roll_command = f.pitch_command = f.yaw_command = f.reaction_control_thrust = nan;
 }
 
 /// \brief 3DOF's rotation variables in a full evaluation: the relative Euler angles of the

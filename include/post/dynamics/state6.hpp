@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// \brief The integrated state of a rigid-body (6DOF) trajectory: the 3DOF state, the attitude
-/// quaternion and the body rates.
+/// quaternion, the body rates and the flight control system's states.
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "post/core/frames.hpp"
 #include "post/core/quaternion.hpp"
@@ -17,10 +18,12 @@ namespace post {
 /// \brief Position (m) and velocity (m/s) in ECI, mass (kg), the heat load and heating indicator
 /// (J/m^2), the attitude quaternion `q_body_eci` (scalar first, seed eq. 19) and the body rates
 /// `omega` (rad/s, body axes, of the body relative to the inertial frame), with the vector-space
-/// operations of an explicit integrator (the same layout serves as its derivative). The
-/// quaternion is kept as its four coefficients: integration moves it off unit norm by the
-/// integration error, so `q_body_eci()` normalizes it where it is used.
-template <Scalar T>
+/// operations of an explicit integrator (the same layout serves as its derivative), and the `K`
+/// states of the flight control system (actuator positions and rates: dynamics/actuator.hpp),
+/// integrated with the vehicle's so that events and restarts find them exact. The quaternion is
+/// kept as its four coefficients: integration moves it off unit norm by the integration error,
+/// so `q_body_eci()` normalizes it where it is used.
+template <Scalar T, std::size_t K>
 struct State6 {
   using scalar = T;
   using Coefficients = typename Quaternion<Body, Eci, T>::Coefficients;
@@ -32,6 +35,7 @@ struct State6 {
   T heating_indicator{};
   Coefficients attitude = Coefficients(T(1), T(0), T(0), T(0));  ///< q_body_eci (q0, q1, q2, q3)
   Vector3<Body, T> body_rates;                                   ///< p, q, r
+  [[no_unique_address]] std::array<T, K> controls{};             ///< the flight control system's
 
   /// \brief The attitude as a unit quaternion.
   Quaternion<Body, Eci, T> q_body_eci() const { return Quaternion<Body, Eci, T>(attitude).normalized(); }
@@ -43,7 +47,8 @@ struct State6 {
             a.heat_load + b.heat_load,
             a.heating_indicator + b.heating_indicator,
             Coefficients(a.attitude + b.attitude),
-            a.body_rates + b.body_rates};
+            a.body_rates + b.body_rates,
+            each(a.controls, b.controls, [](const T& p, const T& q) { return p + q; })};
   }
   friend State6 operator-(const State6& a, const State6& b) {
     return {a.position - b.position,
@@ -52,18 +57,28 @@ struct State6 {
             a.heat_load - b.heat_load,
             a.heating_indicator - b.heating_indicator,
             Coefficients(a.attitude - b.attitude),
-            a.body_rates - b.body_rates};
+            a.body_rates - b.body_rates,
+            each(a.controls, b.controls, [](const T& p, const T& q) { return p - q; })};
   }
   friend State6 operator*(const State6& a, const T& factor) {
-    return {a.position * factor,  a.velocity * factor,          a.mass * factor,
-            a.heat_load * factor, a.heating_indicator * factor, Coefficients(a.attitude * factor),
-            a.body_rates * factor};
+    return {a.position * factor,
+            a.velocity * factor,
+            a.mass * factor,
+            a.heat_load * factor,
+            a.heating_indicator * factor,
+            Coefficients(a.attitude * factor),
+            a.body_rates * factor,
+            each(a.controls, a.controls, [&](const T& p, const T&) { return p * factor; })};
   }
 
-  /// \brief The fourteen components (r, v, m, q, omega) the error norms control.
-  std::array<T, 14> components() const {
-    return {position.x(), position.y(), position.z(), velocity.x(), velocity.y(),   velocity.z(),   mass,
-            attitude[0],  attitude[1],  attitude[2],  attitude[3],  body_rates.x(), body_rates.y(), body_rates.z()};
+  /// \brief The components (r, v, m, q, omega and the controls') the error norms control.
+  std::array<T, 14 + K> components() const {
+    std::array<T, 14 + K> c{position.x(), position.y(),   position.z(),   velocity.x(),  velocity.y(),
+                            velocity.z(), mass,           attitude[0],    attitude[1],   attitude[2],
+                            attitude[3],  body_rates.x(), body_rates.y(), body_rates.z()};
+    for (std::size_t i = 0; i < K; ++i)
+      c[14 + i] = controls[i];
+    return c;
   }
 
   /// \brief True when every component is finite.
@@ -71,7 +86,24 @@ struct State6 {
     using std::isfinite;
     return position.components().allFinite() && velocity.components().allFinite() && isfinite(mass) &&
            isfinite(heat_load) && isfinite(heating_indicator) && attitude.allFinite() &&
-           body_rates.components().allFinite();
+           body_rates.components().allFinite() && controls_finite();
+  }
+
+ private:
+  /// `f(a_i, b_i)` for each control state.
+  template <class F>
+  static std::array<T, K> each(const std::array<T, K>& a, const std::array<T, K>& b, const F& f) {
+    std::array<T, K> c;
+    for (std::size_t i = 0; i < K; ++i)
+      c[i] = f(a[i], b[i]);
+    return c;
+  }
+
+  bool controls_finite() const {
+    using std::isfinite;
+    for (const T& c : controls)
+      if (!isfinite(c)) return false;
+    return true;
   }
 };
 

@@ -259,7 +259,7 @@ void apply_vehicle(const PhaseInput<T, Models>& input, PhaseData<T, Models>& act
 /// the steering equations; all of it for user guidance (`guided`).
 template <Scalar T, class Models>
 DictionaryReads dictionary_reads(const PhaseData<T, Models>& active, bool guided) {
-  if (guided) return {true, true, true, true, true, false, true};
+  if (guided) return {true, true, true, true, true, false, true, true};
   DictionaryReads reads;
   if (active.throttle) add_read(reads, active.throttle->argument);
   for (std::size_t i = 0; i < active.tabulated_rocket_count; ++i) {

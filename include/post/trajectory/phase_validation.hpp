@@ -102,9 +102,10 @@ void require_steering_supported(const PhaseInput<T, Models>& input, bool steers_
   const bool by_equations = input.acceleration_steering && !(input.acceleration_steering->unknowns.empty() &&
                                                              input.acceleration_steering->equations.empty());
   if (!steers_attitude && (steering || by_equations || (input.guidance && *input.guidance != 0))) {
-    throw InputError("the phase gives steering, but these dynamics integrate the attitude (rigid body, 6DOF)",
-                     "give the phase no steering laws, attitude angles, guidance or acceleration steering, or give "
-                     "the rigid body an AttitudeAutopilot to track the steering laws");
+    throw InputError(
+        "the phase gives steering, but these dynamics integrate the attitude (rigid body, 6DOF)",
+        "give the phase no steering laws, attitude angles, guidance or acceleration steering, or give "
+        "the rigid body a flight control (an AttitudeAutopilot, a FlightControlSystem) to track the steering laws");
   }
   if (by_equations && !Models::template has_acceleration_steering<T>) {
     throw InputError("the phase gives generalized acceleration steering, which the simulator's model set leaves out",

@@ -208,6 +208,22 @@ struct RotationVariables {
                            (T, attitude_error));                    // rad, the autopilot's from the command
 };
 
+/// \brief The flight control system's (dynamics/flight_control_system.hpp): the control surfaces'
+/// deflections, which aerodynamic coefficient terms read as arguments or multipliers (zero
+/// where no flight control system deflects them), the autopilot's channel commands and the
+/// reaction-control jets' thrust (NaN without a flight control system).
+template <Scalar T>
+struct ControlVariables {
+  BOOST_HANA_DEFINE_STRUCT(ControlVariables, (T, aileron_deflection),  // rad, positive rolls right
+                           (T, elevator_deflection),                   // rad, positive trailing edge down
+                           (T, rudder_deflection),                     // rad, positive trailing edge left
+                           (T, flap_deflection),                       // rad, positive trailing edge down
+                           (T, roll_command),                          // the autopilot's roll channel
+                           (T, pitch_command),                         // pitch channel
+                           (T, yaw_command),                           // yaw channel
+                           (T, reaction_control_thrust));              // N, the jets' thrust magnitudes
+};
+
 /// \brief The dictionary: every flight quantity computed at an evaluation of the equations of
 /// motion. Its parts are reflected (Boost.Hana, at most 39 fields each), so the names are checked
 /// against `kFlightVariableInfo`.
@@ -216,7 +232,8 @@ struct FlightVariables : VariablesBeforeAttitude<T>,
                          VariablesAfterAttitude<T>,
                          OrbitVariables<T>,
                          VelocityLossVariables<T>,
-                         RotationVariables<T> {};
+                         RotationVariables<T>,
+                         ControlVariables<T> {};
 
 /// \brief A dictionary variable as a handle: its field.
 template <Scalar T>
@@ -239,7 +256,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 132> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 140> kFlightVariableInfo{{
     {"time", "TIME", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", Dimension::time, &FlightVariables<T>::time_since_event},
     {"reorientation_time_left", "", Dimension::time, &FlightVariables<T>::reorientation_time_left},
@@ -374,6 +391,14 @@ inline constexpr std::array<FlightVariableInfo<T>, 132> kFlightVariableInfo{{
     {"inertia_xz", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_xz, false},
     {"inertia_yz", "", Dimension::moment_of_inertia, &FlightVariables<T>::inertia_yz, false},
     {"attitude_error", "", Dimension::angle, &FlightVariables<T>::attitude_error, false},
+    {"aileron_deflection", "", Dimension::angle, &FlightVariables<T>::aileron_deflection, false},
+    {"elevator_deflection", "", Dimension::angle, &FlightVariables<T>::elevator_deflection, false},
+    {"rudder_deflection", "", Dimension::angle, &FlightVariables<T>::rudder_deflection, false},
+    {"flap_deflection", "", Dimension::angle, &FlightVariables<T>::flap_deflection, false},
+    {"roll_command", "", Dimension::dimensionless, &FlightVariables<T>::roll_command, false},
+    {"pitch_command", "", Dimension::dimensionless, &FlightVariables<T>::pitch_command, false},
+    {"yaw_command", "", Dimension::dimensionless, &FlightVariables<T>::yaw_command, false},
+    {"reaction_control_thrust", "", Dimension::weight, &FlightVariables<T>::reaction_control_thrust, false},
 }};
 
 /// \brief The name of the dictionary variable `field`, for messages.
