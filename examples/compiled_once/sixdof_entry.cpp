@@ -114,7 +114,8 @@ Stage orbiter() {
           std::move(moments)};
 }
 
-/// The entry autopilot: attitude and rate feedback per channel (roll and pitch in rad of surface
+/// The entry autopilot: attitude and rate feedback per channel, the commanded attitude's rate fed
+/// forward (roll and pitch in rad of surface
 /// deflection per rad and per rad/s, yaw in jet firing level), each loop's gains from its control
 /// power at the start (q = 118 lb/ft^2) for a natural frequency of about 1.5 rad/s in roll and
 /// pitch and 0.5 rad/s in yaw, damping 0.7. The elevons through actuators of 50 ms, 20 deg/s
@@ -141,7 +142,7 @@ Control entry_autopilot() {
                  {post::Effector<>{post::ControlSurface::elevator, elevator},
                   post::Effector<>{post::ControlSurface::aileron, aileron}, post::Effector<>{yaw_right, valve},
                   post::Effector<>{yaw_left, valve}},
-                 mixing);
+                 mixing, post::PerfectRateSensor{}, post::CommandRate::fed_forward);
 }
 
 /// The guidance: angle of attack from the deck's 30.4 deg at the start's speed down to 14 deg at

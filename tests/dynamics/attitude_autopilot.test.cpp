@@ -67,6 +67,24 @@ TEST_CASE("a pitch program turning at rate rho is followed with the steady lag 2
   }
 }
 
+TEST_CASE("with the commanded rate fed forward, a turning command is followed without the lag") {
+  const double wn = 8.0, zeta = 0.7, rho = 0.02;
+  post::AttitudeAutopilot<> fed = pilot(wn, zeta);
+  fed.rate = post::CommandRate::fed_forward;
+  const auto result = piloted(fed).run({{.name = "turn",
+                                         .stage = rocket(),
+                                         .pitch = post::SteeringPolynomial<>{0.0, {rho}},
+                                         .step = 0.002,
+                                         .end = {"time", 10.0}}});
+  // The start's transient is gone after 5 s; what remains of the lag 2 zeta rho / w_n = 3.5e-3 rad
+  // is the central difference's and the integration's error.
+  for (const auto& s : result.samples) {
+    if (s.variables.time < 5.0) continue;
+    CHECK(s.variables.attitude_error < 1e-9);
+    CHECK(s.variables.body_pitch_rate == doctest::Approx(rho).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("a step in attitude settles as the closed-form second-order response") {
   // From 0.1 rad off the command, at rest: phi(t) = phi0 e^(-zeta w t) (cos(w_d t) + zeta w / w_d sin(w_d t)).
   const double wn = 5.0, zeta = 0.4, phi0 = 0.1;
@@ -115,6 +133,14 @@ TEST_CASE("a 6DOF burn whose autopilot tracks the pitch program flies the 3DOF t
   CHECK(b.final.variables.time == doctest::Approx(a.final.variables.time).epsilon(1e-9));
   CHECK(b.final.variables.attitude_error == doctest::Approx(lag).epsilon(1e-3));
   CHECK(b.final.variables.pitch == doctest::Approx(a.final.variables.pitch + lag).epsilon(1e-3));
+  // With the commanded rate fed forward the lag is gone, and what is left is the start's transient.
+  post::AttitudeAutopilot<> fed = pilot(wn, zeta);
+  fed.rate = post::CommandRate::fed_forward;
+  const auto c = piloted(fed, {.pitch = pitch0}).run({burn});
+  const double dv_fed = (a.final.state.velocity - c.final.state.velocity).norm();
+  MESSAGE("fed forward: |dv| " << dv_fed << " m/s, attitude error " << c.final.variables.attitude_error << " rad");
+  CHECK(dv_fed < 0.02 * dv);
+  CHECK(c.final.variables.attitude_error < 1e-8);
 }
 
 TEST_CASE("the autopilot's gains are checked, and an unpiloted rigid body still refuses steering") {

@@ -165,3 +165,60 @@ TEST_CASE("rigid-body phases give no steering, need mass properties, and the ine
       post::MassProperties<>({{2000.0, {}, Eigen::Matrix3d::Identity()}, {1000.0, {}, Eigen::Matrix3d::Identity()}}),
       doctest::Contains("strictly increasing"), post::InputError);
 }
+
+TEST_CASE("a start from angle rates turns the body at the rates the Euler kinematics give") {
+  using B = post::Vector3<post::Body>;
+  // Inertial Euler angles, C_body_launch = R2(pitch) R3(yaw) R1(roll) (frame rotations): the body
+  // rate is pitch' y + R2(pitch) yaw' z + R2(pitch) R3(yaw) roll' x.
+  const double roll = 0.3, yaw = -0.4, pitch = 0.7, roll_rate = 0.05, yaw_rate = -0.02, pitch_rate = 0.08;
+  const auto frame = [](int axis, double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    m(i, i) = c;
+    m(i, j) = s;
+    m(j, i) = -s;
+    m(j, j) = c;
+    return m;
+  };
+  const Eigen::Vector3d expected = pitch_rate * Eigen::Vector3d::UnitY() +
+                                   frame(1, pitch) * (yaw_rate * Eigen::Vector3d::UnitZ()) +
+                                   frame(1, pitch) * frame(2, yaw) * (roll_rate * Eigen::Vector3d::UnitX());
+  const Rigid euler(free_space(), post::NoAtmosphere<>(), kSite, post::PointMassGravity<>(1.0), post::NoWind<>(),
+                    post::RigidBodyStart<>{.roll = roll,
+                                           .yaw = yaw,
+                                           .pitch = pitch,
+                                           .rates = post::StartRates::angle_rates,
+                                           .roll_rate = roll_rate,
+                                           .yaw_rate = yaw_rate,
+                                           .pitch_rate = pitch_rate});
+  // To the central difference's (d^2 / 6) omega^3 with d = 1 ms.
+  CHECK((euler.dynamics().initial_state(1000.0).body_rates.components() - expected).norm() < 1e-9);
+
+  // Relative Euler angles held still: the body turns with north-east-down, whose inertial rate as
+  // it moves at v over a sphere is (v_E / r, -v_N / r, -v_E tan(lat) / r) in its own axes.
+  const post::LaunchSite<> moving{0.6, 1.0, 1.0e6, 0.5, 7000.0, 0.1, 0.8};
+  const Rigid held(free_space(), post::NoAtmosphere<>(), moving, post::PointMassGravity<>(1.0), post::NoWind<>(),
+                   post::RigidBodyStart<>{.angles = post::AttitudeAngles::relative_euler,
+                                          .roll = roll,
+                                          .yaw = yaw,
+                                          .pitch = pitch,
+                                          .rates = post::StartRates::angle_rates});
+  const auto x = held.dynamics().initial_state(1000.0);
+  const double r = x.position.norm(), latitude = std::asin(x.position.z() / r);
+  const auto v_ned = post::geographic_from_eci(x.position) * x.velocity;
+  const Eigen::Vector3d ned(v_ned.y() / r, -v_ned.x() / r, -v_ned.y() * std::tan(latitude) / r);
+  CHECK(x.body_rates.norm() == doctest::Approx(ned.norm()).epsilon(1e-8));
+  CHECK(x.body_rates.norm() > 1e-4);  // the frame does turn: the check can fail
+
+  // Angle rates need their own mode, not both kinds of rates, and not the aerodynamic angles.
+  CHECK_THROWS_WITH_AS(post::RigidBodyStart<>{.pitch_rate = 0.1}.validate(),
+                       doctest::Contains("set rates = StartRates::angle_rates"), post::InputError);
+  CHECK_THROWS_WITH_AS(
+      (post::RigidBodyStart<>{.body_rates = B(0.1, 0, 0), .rates = post::StartRates::angle_rates}.validate()),
+      doctest::Contains("both body rates and angle rates"), post::InputError);
+  CHECK_THROWS_WITH_AS(
+      (post::RigidBodyStart<>{.angles = post::AttitudeAngles::aerodynamic, .rates = post::StartRates::angle_rates}
+           .validate()),
+      doctest::Contains("aerodynamic angles' rates"), post::InputError);
+}

@@ -44,11 +44,12 @@ Vector3<Body, T> attitude_error(const Rotation<Body, Eci, T>& C_command_eci, con
 /// \brief A proportional-derivative attitude autopilot with an ideal moment generator (a lag-free,
 /// unlimited moment source: reaction control in its simplest model). Each body axis is made the
 /// second-order system `phi'' + 2 zeta w_n phi' + w_n^2 phi = 0` about the commanded attitude:
-/// the commanded moment is `M_c = I (w_n^2 phi - 2 zeta w_n omega) + omega x I omega + I' omega - M`,
-/// cancelling the gyroscopic and inertia-rate terms and the vehicle's own moment `M`, with `phi`
-/// the `attitude_error` and `omega` the body rates relative to the inertial frame (the commanded
-/// attitude's own rate is not fed forward: a steering law turning at rate `rho` is followed with
-/// the steady lag `2 zeta rho / w_n`). Per axis: roll (x), pitch (y), yaw (z). A `FlightControl`
+/// the commanded moment is `M_c = I (w_n^2 phi - 2 zeta w_n (omega - omega_c)) + omega x I omega +
+/// I' omega - M`, cancelling the gyroscopic and inertia-rate terms and the vehicle's own moment
+/// `M`, with `phi` the `attitude_error`, `omega` the body rates relative to the inertial frame and
+/// `omega_c` the commanded attitude's rate where `rate` feeds it forward (else zero: a steering
+/// law turning at rate `rho` is followed with the steady lag `2 zeta rho / w_n`; fed forward, the
+/// lag vanishes). Per axis: roll (x), pitch (y), yaw (z). A `FlightControl`
 /// without states or effectors; its channel commands in the dictionary are the commanded moment
 /// (N m).
 template <Scalar T>
@@ -57,6 +58,9 @@ struct AttitudeAutopilot {
 
   Vector3<Body, T> natural_frequency = Vector3<Body, T>(T(10), T(10), T(10));  ///< w_n, rad/s
   Vector3<Body, T> damping_ratio = Vector3<Body, T>(T(0.7), T(0.7), T(0.7));   ///< zeta
+  CommandRate rate = CommandRate::ignored;
+
+  CommandRate command_rate() const { return rate; }
 
   /// \brief Throws `InputError` unless the frequencies are positive and the damping ratios
   /// non-negative, all finite.
@@ -75,14 +79,15 @@ struct AttitudeAutopilot {
   }
 
   /// \brief The commanded moment (N m, body axes) for attitude error `phi`, body rates `omega`,
-  /// the mass properties `mass` at the mass rate `mass_rate` (kg/s) and the vehicle's own moment
-  /// `moment`.
-  Vector3<Body, T> command(const Vector3<Body, T>& phi, const Vector3<Body, T>& omega, const MassPropertiesAt<T>& mass,
-                           const T& mass_rate, const Vector3<Body, T>& moment) const {
+  /// the commanded attitude's rate `omega_c`, the mass properties `mass` at the mass rate
+  /// `mass_rate` (kg/s) and the vehicle's own moment `moment`.
+  Vector3<Body, T> command(const Vector3<Body, T>& phi, const Vector3<Body, T>& omega, const Vector3<Body, T>& omega_c,
+                           const MassPropertiesAt<T>& mass, const T& mass_rate, const Vector3<Body, T>& moment) const {
     const auto& w = omega.components();
     const Eigen::Matrix<T, 3, 1> wn = natural_frequency.components();
-    const Eigen::Matrix<T, 3, 1> acceleration = wn.cwiseProduct(wn).cwiseProduct(phi.components()) -
-                                                (T(2) * damping_ratio.components().cwiseProduct(wn)).cwiseProduct(w);
+    const Eigen::Matrix<T, 3, 1> acceleration =
+        wn.cwiseProduct(wn).cwiseProduct(phi.components()) -
+        (T(2) * damping_ratio.components().cwiseProduct(wn)).cwiseProduct(w - omega_c.components());
     Eigen::Matrix<T, 3, 1> commanded = mass.inertia * acceleration + w.cross(mass.inertia * w) - moment.components();
     if (mass.varies) commanded += (mass.inertia_per_mass * w) * mass_rate;
     return Vector3<Body, T>(commanded);
@@ -96,7 +101,8 @@ struct AttitudeAutopilot {
   /// \brief The commanded moment for `in`, recorded as the channel commands when `full`.
   ControlResponse<T, 0> respond(const ControlInputs<T>& in, const std::array<T, 0>&, FlightVariables<T>& known,
                                 bool full) const {
-    const Vector3<Body, T> moment = command(in.attitude_error, in.body_rates, in.mass, in.mass_rate, in.moment);
+    const Vector3<Body, T> moment =
+        command(in.attitude_error, in.body_rates, in.command_rate, in.mass, in.mass_rate, in.moment);
     if (full) {
       known.roll_command = moment.x();
       known.pitch_command = moment.y();

@@ -17,16 +17,24 @@
 
 namespace post {
 
+/// \brief Whether a flight control is given the commanded attitude's own rate, to feed forward.
+enum class CommandRate {
+  ignored,      ///< the rate loop damps the body rates toward zero: a turning command is followed with a lag
+  fed_forward,  ///< the rate loop damps the rates relative to the command's
+};
+
 /// \brief What a flight control is given after the forces: the guidance's attitude error `phi`
 /// (rad, body axes: the rotation vector from the body axes to the commanded ones), the true
-/// body rates (rad/s, inertial), the mass properties at the vehicle's mass and its mass rate
-/// (kg/s), and the moment about the centre of mass of everything but the control's own
-/// commanded moment (N m, body axes).
+/// body rates (rad/s, inertial), the commanded attitude's angular velocity (rad/s, in its own
+/// axes; zero unless the control feeds it forward), the mass properties at the vehicle's mass
+/// and its mass rate (kg/s), and the moment about the centre of mass of everything but the
+/// control's own commanded moment (N m, body axes).
 template <Scalar T>
 struct ControlInputs {
   T time{};
   Vector3<Body, T> attitude_error;
   Vector3<Body, T> body_rates;
+  Vector3<Body, T> command_rate;
   const MassPropertiesAt<T>& mass;
   T mass_rate{};
   Vector3<Body, T> moment;
@@ -53,6 +61,7 @@ struct ControlResponse {
 /// \brief A rigid body's flight control `C` (dynamics/rigid_body6.hpp), for scalar `T`:
 /// - `C::states`, the number of states it integrates with the vehicle's (actuators, filters);
 /// - `c.validate()` throws `InputError` for unusable parameters;
+/// - `c.command_rate()`, whether it is given the commanded attitude's rate (`CommandRate`);
 /// - `c.initial_controls()`, its states at the start;
 /// - `c.effect(s, mass, f)`: before the forces, with its states `s`, the mass properties `mass`
 ///   and the dictionary `f` of the variables before the attitude, writes into `f` the surface
@@ -66,6 +75,7 @@ concept FlightControl = requires(const C& c, const std::array<T, C::states>& s, 
                                  const ControlInputs<T>& in, FlightVariables<T>& f, bool full) {
   { C::states } -> std::convertible_to<std::size_t>;
   c.validate();
+  { c.command_rate() } -> std::same_as<CommandRate>;
   { c.initial_controls() } -> std::same_as<std::array<T, C::states>>;
   { c.effect(s, mass, f) } -> std::same_as<ControlEffect<T>>;
   { c.respond(in, s, f, full) } -> std::same_as<ControlResponse<T, C::states>>;

@@ -97,7 +97,9 @@ struct Effector {
 /// each effector's actuator toward its command; the actuators' positions and rates are states
 /// of the rigid body (`2 N` of them), so a surface deflects and a jet fires where its actuator
 /// is, not where it is told to be. Navigation is perfect (the attitude error is the true one).
-/// A `FlightControl`.
+/// With `CommandRate::fed_forward` the law's rate input is the measured rates less the commanded
+/// attitude's (`omega_m - omega_c`), so that a turning command is followed without the rate
+/// loop's lag. A `FlightControl`.
 template <std::size_t N, Scalar T = double, class Sensor = PerfectRateSensor, class Law = AttitudeRateLaw<T>>
 requires RateSensor<Sensor, T> && AutopilotLaw<Law, T>
 class FlightControlSystem {
@@ -107,8 +109,9 @@ class FlightControlSystem {
 
   /// \param mixing M, N rows (one per effector) by 3 columns (roll, pitch, yaw channels)
   FlightControlSystem(Law law, std::array<Effector<T>, N> effectors,
-                      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& mixing, Sensor sensor = {})
-      : law_(std::move(law)), sensor_(std::move(sensor)), effectors_(std::move(effectors)) {
+                      const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& mixing, Sensor sensor = {},
+                      CommandRate rate = CommandRate::ignored)
+      : law_(std::move(law)), sensor_(std::move(sensor)), effectors_(std::move(effectors)), rate_(rate) {
     if (mixing.rows() != static_cast<Eigen::Index>(N) || mixing.cols() != 3) {
       std::ostringstream problem;
       problem << "the mixing matrix is " << mixing.rows() << " x " << mixing.cols() << " for " << N
@@ -124,6 +127,7 @@ class FlightControlSystem {
   const Sensor& sensor() const { return sensor_; }
   const std::array<Effector<T>, N>& effectors() const { return effectors_; }
   const Mixing& mixing() const { return mixing_; }
+  CommandRate command_rate() const { return rate_; }
 
   /// \brief Throws `InputError` naming the effector for an unusable actuator, jet or trim, a
   /// surface driven twice, a jet whose stops leave [0, 1], or a mixing entry that is not finite.
@@ -194,7 +198,7 @@ class FlightControlSystem {
   /// channel commands recorded into `known` when `full`.
   ControlResponse<T, states> respond(const ControlInputs<T>& in, const std::array<T, states>& s,
                                      FlightVariables<T>& known, bool full) const {
-    const Vector3<Body, T> u = law_(in.attitude_error, sensor_(in.time, in.body_rates));
+    const Vector3<Body, T> u = law_(in.attitude_error, sensor_(in.time, in.body_rates) - in.command_rate);
     const Eigen::Matrix<T, static_cast<int>(N), 1> command = mixing_ * u.components();
     ControlResponse<T, states> response;
     for (std::size_t i = 0; i < N; ++i) {
@@ -215,6 +219,7 @@ class FlightControlSystem {
   Law law_;
   Sensor sensor_;
   std::array<Effector<T>, N> effectors_;
+  CommandRate rate_;
   Mixing mixing_;
 };
 

@@ -49,13 +49,17 @@ namespace post {
 enum class StartRates {
   inertial,         ///< the body's rates relative to the inertial frame
   planet_relative,  ///< relative to the turning planet: omega = omega_R + C_body_eci Omega_p
+  /// from the rates of the start's three angles (`RigidBodyStart::roll_rate` ...): the body's
+  /// rate relative to the angle set's reference frame, plus that frame's own (north-east-down
+  /// turns as the vehicle moves over the planet); inertial and relative Euler angles only
+  angle_rates,
 };
 
 /// \brief How a rigid body starts turning: its attitude as three angles of one of the angle sets
 /// steering knows (`AttitudeAngles`: inertial Euler from the launch frame, relative Euler from
 /// north-east-down, aerodynamic from the air-relative velocity; rad) and its body rates p, q, r
-/// (rad/s, body axes) relative to the inertial frame or to the planet. The mass properties come
-/// from each phase's stage.
+/// (rad/s, body axes) relative to the inertial frame or to the planet, or the three angles' rates
+/// (rad/s). The mass properties come from each phase's stage.
 template <Scalar T>
 struct RigidBodyStart {
   AttitudeAngles angles = AttitudeAngles::inertial_euler;
@@ -64,16 +68,37 @@ struct RigidBodyStart {
   T pitch{};
   Vector3<Body, T> body_rates;
   StartRates rates = StartRates::inertial;
+  T roll_rate{};   ///< rad/s, with `StartRates::angle_rates`
+  T yaw_rate{};    ///< rad/s
+  T pitch_rate{};  ///< rad/s
 
-  /// \brief Throws `InputError` unless the angles and rates are finite.
+  /// \brief Throws `InputError` unless the angles and rates are finite, and for angle rates given
+  /// with body rates or with the aerodynamic angles (whose frame turns with the forces).
   const RigidBodyStart& validate() const {
     using std::isfinite;
-    if (!(isfinite(roll) && isfinite(yaw) && isfinite(pitch) && body_rates.components().allFinite())) {
+    if (!(isfinite(roll) && isfinite(yaw) && isfinite(pitch) && body_rates.components().allFinite() &&
+          isfinite(roll_rate) && isfinite(yaw_rate) && isfinite(pitch_rate))) {
       std::ostringstream problem;
       problem << "the rigid body's start angles (roll " << roll << ", yaw " << yaw << ", pitch " << pitch
-              << " rad) or body rates (" << body_rates.x() << ", " << body_rates.y() << ", " << body_rates.z()
+              << " rad), body rates (" << body_rates.x() << ", " << body_rates.y() << ", " << body_rates.z()
+              << " rad/s) or angle rates (" << roll_rate << ", " << yaw_rate << ", " << pitch_rate
               << " rad/s) are not finite";
       throw InputError(problem.str(), "give finite angles in rad and rates in rad/s");
+    }
+    const bool angle_rates = !(roll_rate == T(0) && yaw_rate == T(0) && pitch_rate == T(0));
+    if (rates == StartRates::angle_rates) {
+      if (!(body_rates.x() == T(0) && body_rates.y() == T(0) && body_rates.z() == T(0))) {
+        throw InputError("the rigid body's start gives both body rates and angle rates",
+                         "give the angle rates (roll_rate, yaw_rate, pitch_rate) or the body rates, not both");
+      }
+      if (angles == AttitudeAngles::aerodynamic) {
+        throw InputError("the rigid body's start gives the aerodynamic angles' rates, whose frame turns with the "
+                         "air-relative velocity and so with forces not known before the first phase",
+                         "give the body rates, or the angles and their rates as inertial or relative Euler angles");
+      }
+    } else if (angle_rates) {
+      throw InputError("the rigid body's start gives angle rates, but its rates are not StartRates::angle_rates",
+                       "set rates = StartRates::angle_rates, or give the body rates instead");
     }
     return *this;
   }
@@ -159,6 +184,7 @@ class RigidBody6 {
     x.attitude = Quaternion<Body, Eci, T>::from_rotation(C_body_eci).coefficients();
     x.body_rates = start_.body_rates;
     if (start_.rates == StartRates::planet_relative) x.body_rates += C_body_eci * planet_angular_velocity(planet());
+    if (start_.rates == StartRates::angle_rates) x.body_rates = rates_of_angles(r, v, v_air);
     if constexpr (kAutopilot) x.controls = autopilot_.initial_controls();
     return x;
   }
@@ -217,6 +243,21 @@ class RigidBody6 {
   /// rotation alone.
   static constexpr bool kForces = Models::has_engines || Models::has_aerodynamics;
   static constexpr bool kHeating = Models::template has_heating<T>;
+
+  /// The body's inertial rates (body axes) from the start's angle rates: the rotation
+  /// between the attitudes 1 ms either side, the angles moved along their rates and the position
+  /// along the velocity `v` (which turns north-east-down), over 2 ms.
+  Vector3<Body, T> rates_of_angles(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v,
+                                   const Vector3<Eci, T>& v_air) const {
+    const T d = T(1e-3);
+    const auto attitude_at = [&](const T& s) {
+      return steered_attitude(start_.angles, start_.roll + s * start_.roll_rate, start_.yaw + s * start_.yaw_rate,
+                              start_.pitch + s * start_.pitch_rate, environment_.launch_frame(),
+                              Vector3<Eci, T>(r + v * s), v, v_air);
+    };
+    const Rotation<Body, Eci, T> behind = attitude_at(-d);
+    return attitude_error(attitude_at(d), behind) / (T(2) * d);
+  }
 
   /// The right-hand side, filling into `known` what it computes: the whole dictionary when
   /// `Full`, else what the models need.
@@ -301,8 +342,11 @@ class RigidBody6 {
       }
     }
     const Vector3<Body, T> phi = attitude_error(commanded_attitude(active, x, v_air, known), C_body_eci);
+    const Vector3<Body, T> command_rate = autopilot_.command_rate() == CommandRate::fed_forward
+                                              ? commanded_rate(active, t, x, derivative, known)
+                                              : Vector3<Body, T>();
     const ControlResponse<T, kControlStates> response = autopilot_.respond(
-        ControlInputs<T>{t, phi, x.body_rates, mass, derivative.mass, moment}, x.controls, known, Full);
+        ControlInputs<T>{t, phi, x.body_rates, command_rate, mass, derivative.mass, moment}, x.controls, known, Full);
     moment += response.moment;
     derivative.controls = response.state_rates;
     if (Full) {
@@ -319,6 +363,26 @@ class RigidBody6 {
                                             const FlightVariables<T>& known) const {
     return steered_attitude(active.attitude, active.channel[0].angle(known), active.channel[1].angle(known),
                             active.channel[2].angle(known), environment_.launch_frame(), x.position, x.velocity, v_air);
+  }
+
+  /// The commanded attitude's angular velocity (rad/s, in its own axes) along the motion: the
+  /// rotation between the commands at `t -+ d` (d = 1 ms), the state moved along its translational
+  /// rates `f` (position, velocity and mass), over `2 d`; a feedback law reads the after-attitude
+  /// variables of `known` at both.
+  Vector3<Body, T> commanded_rate(const Data& active, const T& t, const State& x, const State& f,
+                                  const FlightVariables<T>& known) const {
+    const T d = T(1e-3);
+    FlightVariables<T> at = known;
+    const auto command_at = [&](const T& sign) {
+      State y = x;
+      y.position += f.position * (sign * d);
+      y.velocity += f.velocity * (sign * d);
+      y.mass += f.mass * (sign * d);
+      const Vector3<Eci, T> v_air = environment_.variables_before_attitude(active, t + sign * d, y, false, at);
+      return commanded_attitude(active, y, v_air, at);
+    };
+    const Rotation<Body, Eci, T> behind = command_at(T(-1));
+    return attitude_error(command_at(T(1)), behind) / (T(2) * d);
   }
 
   static Autopilot validated(Autopilot autopilot) {
