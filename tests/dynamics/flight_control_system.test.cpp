@@ -251,6 +251,60 @@ TEST_CASE("a surface's deflection is the dictionary variable its moment coeffici
   CHECK(std::isnan(first.reaction_control_thrust) == false);
 }
 
+/// A 15 t rocket of 100 kN (Isp 300 s) whose engine's gimbal point is 5 m behind the centre of
+/// mass, pitched `incidence` (rad); I = diag(1e4, 5e4, 5e4) kg m^2.
+Stage gimbaled_rocket(double incidence = 0.0) {
+  post::RocketEngine<> engine{1.0e5, 300.0, 0.0, incidence};
+  engine.gimbal_point = B(-5.0, 0.0, 0.0);
+  return {1.0e4, 5.0e3, {engine}, std::nullopt, post::MassProperties<>({}, post::inertia_tensor(1.0e4, 5.0e4, 5.0e4))};
+}
+
+TEST_CASE("an engine gimbal held at a deflection flies what the engine pitched by that incidence flies") {
+  const double delta = 0.05;
+  const post::Actuator<> gimbal_actuator{.minimum = -0.2, .maximum = 0.2};
+  const post::FlightControlSystem<1> gimbaled(
+      {B(), B()}, {post::Effector<>{post::EngineGimbal{0, post::GimbalAxis::pitch}, gimbal_actuator, delta}},
+      Dynamic::Zero(1, 3));
+  const post::FlightControlSystem<1> fixed({B(), B()}, {post::Effector<>{post::ControlSurface::flap, {}}},
+                                           Dynamic::Zero(1, 3));
+  auto burn = hold(10.0, 0.01);
+  burn.stage = gimbaled_rocket();
+  const auto a = simulator(gimbaled).run({burn});
+  burn.stage = gimbaled_rocket(delta);
+  const auto b = simulator(fixed).run({burn});
+  CHECK((a.final.state.velocity - b.final.state.velocity).norm() < 1e-9 * b.final.state.velocity.norm());
+  CHECK((a.final.state.body_rates - b.final.state.body_rates).norm() < 1e-12);
+  CHECK(std::abs(b.final.state.body_rates.y()) > 1e-3);  // the deflected thrust does pitch the body
+  CHECK(a.final.state.mass == doctest::Approx(b.final.state.mass).epsilon(1e-15));
+}
+
+TEST_CASE("thrust vector control under attitude and rate feedback makes the second-order loop its gains say") {
+  // M_y = -L F sin(delta) with delta = -u: w_n^2 = L F K_phi / I_yy for small deflections.
+  const double thrust = 1.0e5, arm = 5.0, iyy = 5.0e4, wn = 2.0, zeta = 0.7, phi0 = 0.01;
+  const double power = arm * thrust / iyy;
+  const post::AttitudeRateLaw<> law{B(0.0, wn * wn / power, 0.0), B(0.0, 2.0 * zeta * wn / power, 0.0)};
+  Dynamic mixing(1, 3);
+  mixing << 0.0, -1.0, 0.0;
+  const post::FlightControlSystem<1> tvc(
+      law,
+      {post::Effector<>{post::EngineGimbal{0, post::GimbalAxis::pitch},
+                        {.time_constant = 1e-3, .rate_limit = 1.0, .minimum = -0.1, .maximum = 0.1}}},
+      mixing);
+  auto burn = hold(4.0, 2e-4);
+  burn.stage = gimbaled_rocket();
+  const auto result = simulator(tvc, {.pitch = phi0}).run({burn});
+  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
+  double worst = 0.0;
+  for (const auto& s : result.samples) {
+    const double t = s.variables.time;
+    const double expected = phi0 * std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
+    worst = std::max(worst, std::abs(s.variables.attitude_error - std::abs(expected)));
+  }
+  MESSAGE("largest departure from the ideal loop: " << worst / phi0 << " of the step");
+  CHECK(worst < 2.0 * wn * 1e-3 * phi0);  // the actuator's lag w_n tau and sin(delta) ~ delta
+  CHECK(worst > 0.0);
+}
+
 TEST_CASE("bad flight control input is refused with the item named") {
   const auto jets = pitch_jets(10.0, 1.0, 1e-3);
   const post::AttitudeRateLaw<> law{B(1, 1, 1), B(1, 1, 1)};
@@ -283,6 +337,17 @@ TEST_CASE("bad flight control input is refused with the item named") {
   CHECK_THROWS_WITH_AS((post::FlightControlSystem<1, double, post::RateGyro<>>(
                            law, {elevator}, Dynamic::Zero(1, 3), post::RateGyro<>{.noise = B(-1.0, 0.0, 0.0)})),
                        doctest::Contains("the rate gyro has"), post::InputError);
+  const post::Effector<> pitch_gimbal{post::EngineGimbal{0, post::GimbalAxis::pitch}, {}};
+  CHECK_THROWS_WITH_AS(post::FlightControlSystem<2>(law, {pitch_gimbal, pitch_gimbal}, Dynamic::Zero(2, 3)),
+                       doctest::Contains("effector 2 gimbals engine 1 about the axis that effector 1 does"),
+                       post::InputError);
+  auto burn = hold(1.0, 0.01);
+  burn.stage = gimbaled_rocket();
+  CHECK_THROWS_WITH_AS(
+      simulator(post::FlightControlSystem<1>(law, {post::Effector<>{post::EngineGimbal{1, post::GimbalAxis::yaw}, {}}},
+                                             Dynamic::Zero(1, 3)))
+          .run({burn}),
+      doctest::Contains("gimbals engine 2, which the phase's stage does not have"), post::InputError);
   const post::Actuator<> unordered{.minimum = 1.0, .maximum = -1.0};
   CHECK_THROWS_WITH_AS(unordered.validate("the flap's actuator"), doctest::Contains("stops [1, -1]"), post::InputError);
 }

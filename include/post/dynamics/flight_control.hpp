@@ -58,6 +58,13 @@ struct ControlResponse {
   std::array<T, K> state_rates{};
 };
 
+/// \brief The deflections (rad) a flight control adds to one engine's pitch and yaw incidences.
+template <Scalar T>
+struct GimbalDeflection {
+  T pitch{};
+  T yaw{};
+};
+
 /// \brief A rigid body's flight control `C` (dynamics/rigid_body6.hpp), for scalar `T`:
 /// - `C::states`, the number of states it integrates with the vehicle's (actuators, filters);
 /// - `c.validate()` throws `InputError` for unusable parameters;
@@ -68,8 +75,11 @@ struct ControlResponse {
 ///   deflections the aerodynamic terms read and returns the effectors' `ControlEffect`;
 /// - `c.respond(in, s, f, full)`: after the forces, its `ControlResponse` to `in`; with `full`
 ///   it records its channel commands into the dictionary `f`.
-/// Both are evaluated at every stage of every integration step: they are pure functions of their
-/// arguments (time included), allocate nothing and keep no state of their own.
+/// Optionally, to gimbal engines, `c.gimbals(e)` (true when it drives engine `e`, counted from 0)
+/// and `c.gimbal(s, e)`, that engine's `GimbalDeflection`: the rigid
+/// body turns the engine's thrust by it after the forces. All of these are evaluated at every
+/// stage of every integration step: they are pure functions of their arguments (time included),
+/// allocate nothing and keep no state of their own.
 template <class C, class T>
 concept FlightControl = requires(const C& c, const std::array<T, C::states>& s, const MassPropertiesAt<T>& mass,
                                  const ControlInputs<T>& in, FlightVariables<T>& f, bool full) {

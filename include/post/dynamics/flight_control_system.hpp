@@ -34,6 +34,20 @@ namespace post {
 /// aerodynamic coefficient terms read it as an argument or a multiplier.
 enum class ControlSurface { aileron, elevator, rudder, flap };
 
+/// \brief The axis an engine gimbal turns its engine's thrust about.
+enum class GimbalAxis {
+  pitch,  ///< the deflection adds to the engine's pitch incidence dp (seed eq. 14)
+  yaw,    ///< to its yaw incidence dy
+};
+
+/// \brief An engine gimbal: the actuator's position (rad) deflects engine `engine` (counted from 0
+/// in the stage's list; a rocket of constant thrust) about `axis`, its thrust turning about the
+/// engine's gimbal point.
+struct EngineGimbal {
+  std::size_t engine = 0;
+  GimbalAxis axis = GimbalAxis::pitch;
+};
+
 /// \brief The dictionary variable of `surface`'s deflection.
 template <Scalar T>
 constexpr FlightVariable<T> deflection_variable(ControlSurface surface) {
@@ -81,11 +95,12 @@ struct AttitudeRateLaw {
   }
 };
 
-/// \brief An effector: what it drives (a control surface, or a reaction-control jet whose
-/// firing level is the actuator's position), its actuator, and its trim position `delta_0`.
+/// \brief An effector: what it drives (a control surface, a reaction-control jet whose firing
+/// level is the actuator's position, or an engine gimbal), its actuator, and its trim position
+/// `delta_0`.
 template <Scalar T>
 struct Effector {
-  std::variant<ControlSurface, ReactionJet<T>> drives;
+  std::variant<ControlSurface, ReactionJet<T>, EngineGimbal> drives;
   Actuator<T> actuator;
   T trim{};
 };
@@ -95,8 +110,8 @@ struct Effector {
 /// attitude error and the measured rates into three channel commands `u` by the autopilot
 /// `Law`, mixes them onto the `N` effectors, `delta_c = delta_0 + M u` (M is N x 3), and drives
 /// each effector's actuator toward its command; the actuators' positions and rates are states
-/// of the rigid body (`2 N` of them), so a surface deflects and a jet fires where its actuator
-/// is, not where it is told to be. Navigation is perfect (the attitude error is the true one).
+/// of the rigid body (`2 N` of them), so a surface deflects, a jet fires and an engine turns
+/// where its actuator is, not where it is told to be. Navigation is perfect (the attitude error is the true one).
 /// With `CommandRate::fed_forward` the law's rate input is the measured rates less the commanded
 /// attitude's (`omega_m - omega_c`), so that a turning command is followed without the rate
 /// loop's lag. A `FlightControl`.
@@ -130,7 +145,8 @@ class FlightControlSystem {
   CommandRate command_rate() const { return rate_; }
 
   /// \brief Throws `InputError` naming the effector for an unusable actuator, jet or trim, a
-  /// surface driven twice, a jet whose stops leave [0, 1], or a mixing entry that is not finite.
+  /// surface or an engine's gimbal axis driven twice, a jet whose stops leave [0, 1], or a mixing
+  /// entry that is not finite.
   const FlightControlSystem& validate() const {
     using std::isfinite;
     law_.validate();
@@ -152,6 +168,15 @@ class FlightControlSystem {
           throw InputError(which + " is a reaction jet whose actuator's stops leave [0, 1]",
                            "a jet's firing level is between 0 (off) and 1 (full thrust): give its actuator minimum 0 "
                            "and maximum 1");
+        }
+      } else if (const auto* gimbal = std::get_if<EngineGimbal>(&e.drives)) {
+        for (std::size_t j = 0; j < i; ++j) {
+          const auto* other = std::get_if<EngineGimbal>(&effectors_[j].drives);
+          if (other && other->engine == gimbal->engine && other->axis == gimbal->axis) {
+            throw InputError(which + " gimbals engine " + std::to_string(gimbal->engine + 1) +
+                                 " about the axis that effector " + std::to_string(j + 1) + " does",
+                             "give each engine axis one effector (mix several channels onto it through its row of M)");
+          }
         }
       } else {
         const ControlSurface surface = std::get<ControlSurface>(e.drives);
@@ -178,7 +203,8 @@ class FlightControlSystem {
   }
 
   /// \brief The surfaces' deflections into `known` and the jets' force, moment and flow, with the
-  /// actuators at the positions `s` and the centre of mass of `mass`.
+  /// actuators at the positions `s` and the centre of mass of `mass` (the gimbals' part, which
+  /// needs the engines' thrust, the rigid body adds from `gimbal`).
   ControlEffect<T> effect(const std::array<T, states>& s, const MassPropertiesAt<T>& mass,
                           FlightVariables<T>& known) const {
     JetEffect<T> jets;
@@ -186,12 +212,32 @@ class FlightControlSystem {
       const T& position = s[2 * i];
       if (const auto* jet = std::get_if<ReactionJet<T>>(&effectors_[i].drives)) {
         jet->add_to(jets, position, mass.center_of_mass);
-      } else {
+      } else if (!std::holds_alternative<EngineGimbal>(effectors_[i].drives)) {
         known.*deflection_variable<T>(std::get<ControlSurface>(effectors_[i].drives)) = position;
       }
     }
     known.reaction_control_thrust = jets.thrust;
     return {jets.force, jets.moment, jets.mass_flow};
+  }
+
+  /// \brief True when an effector gimbals engine `engine`.
+  bool gimbals(std::size_t engine) const {
+    for (const Effector<T>& e : effectors_) {
+      const auto* gimbal = std::get_if<EngineGimbal>(&e.drives);
+      if (gimbal && gimbal->engine == engine) return true;
+    }
+    return false;
+  }
+
+  /// \brief Engine `engine`'s gimbal deflections with the actuators at the positions `s`.
+  GimbalDeflection<T> gimbal(const std::array<T, states>& s, std::size_t engine) const {
+    GimbalDeflection<T> deflection;
+    for (std::size_t i = 0; i < N; ++i) {
+      const auto* gimbal = std::get_if<EngineGimbal>(&effectors_[i].drives);
+      if (gimbal && gimbal->engine == engine)
+        (gimbal->axis == GimbalAxis::pitch ? deflection.pitch : deflection.yaw) = s[2 * i];
+    }
+    return deflection;
   }
 
   /// \brief The actuators' rates toward the mixed commands for `in` (no moment of its own), the

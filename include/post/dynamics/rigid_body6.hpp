@@ -42,6 +42,8 @@
 #include "post/vehicle/flight_variables.hpp"
 #include "post/vehicle/mass_properties.hpp"
 #include "post/vehicle/model_set.hpp"
+#include "post/vehicle/rocket_engine.hpp"
+#include "post/vehicle/thrust_direction.hpp"
 
 namespace post {
 
@@ -92,9 +94,10 @@ struct RigidBodyStart {
                          "give the angle rates (roll_rate, yaw_rate, pitch_rate) or the body rates, not both");
       }
       if (angles == AttitudeAngles::aerodynamic) {
-        throw InputError("the rigid body's start gives the aerodynamic angles' rates, whose frame turns with the "
-                         "air-relative velocity and so with forces not known before the first phase",
-                         "give the body rates, or the angles and their rates as inertial or relative Euler angles");
+        throw InputError(
+            "the rigid body's start gives the aerodynamic angles' rates, whose frame turns with the "
+            "air-relative velocity and so with forces not known before the first phase",
+            "give the body rates, or the angles and their rates as inertial or relative Euler angles");
       }
     } else if (angle_rates) {
       throw InputError("the rigid body's start gives angle rates, but its rates are not StartRates::angle_rates",
@@ -199,6 +202,19 @@ class RigidBody6 {
   /// by generalized acceleration (whose equations solve for the attitude the forces need, which
   /// an autopilot cannot follow); the phase engine checks each phase's data with it.
   void check_phase(const Data& active) const {
+    if constexpr (kGimbals) {
+      for (std::size_t e = 0; e < active.gimbal_point.size(); ++e) {  // the 15 engines a phase may have
+        if (!autopilot_.gimbals(e)) continue;
+        const RocketEngine<T>* rocket =
+            e < active.stage.engines.size() ? model_if<RocketEngine<T>>(active.stage.engines[e]) : nullptr;
+        if (!rocket || rocket->tabulated()) {
+          throw InputError("the flight control gimbals engine " + std::to_string(e + 1) +
+                               ", which the phase's stage does not have as a rocket of constant thrust (it has " +
+                               std::to_string(active.stage.engines.size()) + " engines)",
+                           "gimbal the stage's constant-thrust rockets only, counting its engines from 0");
+        }
+      }
+    }
     if (!active.stage.mass_properties) {
       throw InputError("the phase's stage gives no mass properties, which a rigid-body (6DOF) run needs",
                        "give the stage its MassProperties (centre of mass and inertia tensor)");
@@ -243,6 +259,15 @@ class RigidBody6 {
   /// rotation alone.
   static constexpr bool kForces = Models::has_engines || Models::has_aerodynamics;
   static constexpr bool kHeating = Models::template has_heating<T>;
+  /// The flight control can gimbal the model set's rockets.
+  static constexpr bool kGimbals = [] {
+    if constexpr (kAutopilot && Models::template has_engine<RocketEngine<T>, T>)
+      return requires(const Autopilot& c, const State& x) {
+        c.gimbal(x.controls, std::size_t{});
+      };
+    else
+      return false;
+  }();
 
   /// The body's inertial rates (body axes) from the start's angle rates: the rotation
   /// between the attitudes 1 ms either side, the angles moved along their rates and the position
@@ -328,12 +353,14 @@ class RigidBody6 {
                   const Rotation<Body, Eci, T>& C_body_eci, const MassPropertiesAt<T>& mass,
                   const TranslationalRates<T>& rates, const ControlEffect<T>& effect, FlightVariables<T>& known,
                   Vector3<Body, T>& moment, State& derivative) const {
-    moment += effect.moment;
-    derivative.velocity += C_body_eci.inverse_times(effect.force) / x.mass;
+    ControlEffect<T> effected = effect;
+    if constexpr (kGimbals) add_gimbals(active, x, mass, known, effected);
+    moment += effected.moment;
+    derivative.velocity += C_body_eci.inverse_times(effected.force) / x.mass;
     constrain(active.constraint, environment_.planet(), x.position, x.velocity, derivative.velocity);
-    derivative.mass -= effect.mass_flow;
+    derivative.mass -= effected.mass_flow;
     if (Full || active.computes_load_rate) {
-      const Vector3<Body, T> sensed = (rates.thrust + rates.aerodynamic + effect.force) / x.mass;
+      const Vector3<Body, T> sensed = (rates.thrust + rates.aerodynamic + effected.force) / x.mass;
       known.sensed_acceleration = sensed.norm();
       if (Full) {
         known.sensed_acceleration_x = sensed.x();
@@ -363,6 +390,23 @@ class RigidBody6 {
                                             const FlightVariables<T>& known) const {
     return steered_attitude(active.attitude, active.channel[0].angle(known), active.channel[1].angle(known),
                             active.channel[2].angle(known), environment_.launch_frame(), x.position, x.velocity, v_air);
+  }
+
+  /// Adds to `effect` what the gimbals' deflections change of the constant rockets' thrust, at
+  /// the throttle and pressure in `known`: `dF = |F_e| (u(dp + d_p, dy + d_y) - u(dp, dy))` acting
+  /// at the engine's gimbal point, `dM = (r_e - r_cg) x dF` (seed eq. 14's direction).
+  void add_gimbals(const Data& active, const State& x, const MassPropertiesAt<T>& mass, const FlightVariables<T>& known,
+                   ControlEffect<T>& effect) const {
+    for (std::size_t e = 0; e < active.stage.engines.size(); ++e) {
+      const GimbalDeflection<T> d = autopilot_.gimbal(x.controls, e);
+      if (d.pitch == T(0) && d.yaw == T(0)) continue;
+      const RocketEngine<T>& rocket = *model_if<RocketEngine<T>>(active.stage.engines[e]);  // check_phase's
+      const Vector3<Body, T> turn =
+          thrust_direction(T(rocket.pitch_incidence + d.pitch), T(rocket.yaw_incidence + d.yaw)) - rocket.direction();
+      const Vector3<Body, T> force = turn * rocket.thrust(known.pressure, known.throttle);
+      effect.force += force;
+      effect.moment += cross(Vector3<Body, T>(rocket.gimbal_point - mass.center_of_mass), force);
+    }
   }
 
   /// The commanded attitude's angular velocity (rad/s, in its own axes) along the motion: the
