@@ -2,9 +2,8 @@
 // - RATIO peak_rss_<case>_vs_bound: a case's peak resident set (VmHWM, reset before the case
 //   through /proc/self/clear_refs) over its stated bound: a 1000-phase run (64 MB), a run of
 //   10^6 steps that stores a sample every 10 s (64 MB), a study of 10 000 runs of the sample
-//   ascent through multiple_runs with summary records (384 MB: 35 samples of 840 bytes a run, and
-//   the vectors' slack). The peak includes the process
-//   itself (about 10 MB). SKIP where the peak cannot be reset or read.
+//   ascent through multiple_runs with summary records (the 35 samples a run keeps at their size,
+//   1192 bytes today, with 10 % for the vectors' slack and 20 MB for the process itself). SKIP where the peak cannot be reset or read.
 // - COUNT samples_<case>: the samples each long run stored, against what its sample interval
 //   allows; COUNT runs_study: the runs recorded.
 // - COUNT example1_distinct_answers: Example 1's optimization (the seed's sample ascent from
@@ -112,7 +111,9 @@ void study(post::bench::Report& report) {
   const auto search = [](const auto& problem, const auto& settings) {
     return example::optimize(problem, settings, nullptr);
   };
-  memory_check(report, "10000_runs", 384.0, [&] {
+  const double kept_mb = static_cast<double>(count) * 35.0 *
+                         static_cast<double>(sizeof(post::TrajectorySample<double, post::State3<>>)) / (1024.0 * 1024.0);
+  memory_check(report, "10000_runs", 1.1 * kept_mb + 20.0, [&] {
     recorded = post::multiple_runs(simulator, base, search, runs, post::RunRecording::summary).size();
   });
   report.count("runs_study", static_cast<long>(recorded), static_cast<long>(count));

@@ -10,3 +10,4 @@
 #include "post/trajectory.hpp"
 #include "post/io.hpp"
 #include "post/optimize.hpp"
+#include "post/study.hpp"

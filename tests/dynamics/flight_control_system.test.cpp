@@ -200,6 +200,9 @@ TEST_CASE("a rate gyro's bias offsets the held attitude by K_omega b / K_phi; it
     CHECK(std::abs(sum[i] / n) < 4.0 * sigma / std::sqrt(n));
     CHECK(std::sqrt(squares[i] / n) == doctest::Approx(sigma).epsilon(0.03));  // 4 deviations of the estimate's
   }
+  // A sample period too short for the time to index is an error, not an overflow.
+  const post::RateGyro<> fine{.sample_period = 1e-300};
+  CHECK_THROWS_WITH_AS(fine(1.0, B()), doctest::Contains("past 2^62"), post::DomainError);
   // A noisy run is reproducible, and another seed flies another run.
   using Noisy = post::FlightControlSystem<4, double, post::RateGyro<>>;
   const auto fly = [&](std::uint64_t seed) {
@@ -341,6 +344,10 @@ TEST_CASE("bad flight control input is refused with the item named") {
   CHECK_THROWS_WITH_AS(post::FlightControlSystem<2>(law, {pitch_gimbal, pitch_gimbal}, Dynamic::Zero(2, 3)),
                        doctest::Contains("effector 2 gimbals engine 1 about the axis that effector 1 does"),
                        post::InputError);
+  CHECK_THROWS_WITH_AS(
+      post::FlightControlSystem<1>(law, {post::Effector<>{post::EngineGimbal{15, post::GimbalAxis::pitch}, {}}},
+                                   Dynamic::Zero(1, 3)),
+      doctest::Contains("at most 15 engines"), post::InputError);
   auto burn = hold(1.0, 0.01);
   burn.stage = gimbaled_rocket();
   CHECK_THROWS_WITH_AS(

@@ -111,10 +111,10 @@ struct Effector {
 /// `Law`, mixes them onto the `N` effectors, `delta_c = delta_0 + M u` (M is N x 3), and drives
 /// each effector's actuator toward its command; the actuators' positions and rates are states
 /// of the rigid body (`2 N` of them), so a surface deflects, a jet fires and an engine turns
-/// where its actuator is, not where it is told to be. Navigation is perfect (the attitude error is the true one).
-/// With `CommandRate::fed_forward` the law's rate input is the measured rates less the commanded
-/// attitude's (`omega_m - omega_c`), so that a turning command is followed without the rate
-/// loop's lag. A `FlightControl`.
+/// where its actuator is, not where it is told to be. Navigation is perfect (the attitude error
+/// is the true one). With `CommandRate::fed_forward` the law's rate input is the measured rates
+/// less the commanded attitude's (`omega_m - omega_c`), so that a turning command is followed
+/// without the rate loop's lag. A `FlightControl`.
 template <std::size_t N, Scalar T = double, class Sensor = PerfectRateSensor, class Law = AttitudeRateLaw<T>>
 requires RateSensor<Sensor, T> && AutopilotLaw<Law, T>
 class FlightControlSystem {
@@ -145,8 +145,8 @@ class FlightControlSystem {
   CommandRate command_rate() const { return rate_; }
 
   /// \brief Throws `InputError` naming the effector for an unusable actuator, jet or trim, a
-  /// surface or an engine's gimbal axis driven twice, a jet whose stops leave [0, 1], or a mixing
-  /// entry that is not finite.
+  /// surface or an engine's gimbal axis driven twice, an engine past the 15th, a jet whose stops
+  /// leave [0, 1], or a mixing entry that is not finite.
   const FlightControlSystem& validate() const {
     using std::isfinite;
     law_.validate();
@@ -170,6 +170,11 @@ class FlightControlSystem {
                            "and maximum 1");
         }
       } else if (const auto* gimbal = std::get_if<EngineGimbal>(&e.drives)) {
+        if (gimbal->engine >= 15) {
+          throw InputError(
+              which + " gimbals engine " + std::to_string(gimbal->engine + 1) + ", but a phase has at most 15 engines",
+              "count the stage's engines from 0");
+        }
         for (std::size_t j = 0; j < i; ++j) {
           const auto* other = std::get_if<EngineGimbal>(&effectors_[j].drives);
           if (other && other->engine == gimbal->engine && other->axis == gimbal->axis) {

@@ -66,10 +66,19 @@ struct RateGyro {
     return *this;
   }
 
+  /// \brief The measured rates at time `t` (s) for the true rates `omega`; throws `DomainError`
+  /// where the sample's index `t / dt_s` passes 2^62 (a sample period too short for the time).
   Vector3<Body, T> operator()(const T& t, const Vector3<Body, T>& omega) const {
+    using std::abs;
     using std::floor;
-    const auto sample = static_cast<std::int64_t>(floor(to_double(t / sample_period)));
-    const auto counter = static_cast<std::uint64_t>(sample) * 3;
+    const double index = floor(to_double(t) / to_double(sample_period));
+    if (!(abs(index) < 0x1.0p62)) {
+      std::ostringstream problem;
+      problem << "the rate gyro's sample index at t = " << t << " s with a sample period of " << sample_period
+              << " s is " << index << ", past 2^62";
+      throw DomainError(problem.str(), "give the gyro a sample period of at least t / 2^62");
+    }
+    const auto counter = static_cast<std::uint64_t>(static_cast<std::int64_t>(index)) * 3;
     const Vector3<Body, T> drawn(T(counter_normal(seed, counter)), T(counter_normal(seed, counter + 1)),
                                  T(counter_normal(seed, counter + 2)));
     return Vector3<Body, T>(omega.components() + scale_factor.components().cwiseProduct(omega.components()) +

@@ -119,8 +119,8 @@ struct RigidBodyStart {
 /// its phases do not steer; with a `FlightControl` (an `AttitudeAutopilot`, a
 /// `FlightControlSystem`, a user's own) their steering laws are the guidance: they command the
 /// attitude the control tracks, through its commanded moment or its effectors (surface
-/// deflections the aerodynamic terms read, reaction-jet forces and moments), whose actuator
-/// states the state carries.
+/// deflections the aerodynamic terms read, reaction-jet forces and moments, engine gimbals), whose
+/// actuator states the state carries.
 template <Atmosphere A, class G = ZonalGravity<typename A::scalar>, WindModel W = NoWind<typename A::scalar>,
           class Models = AllModels, class Autopilot = NoAutopilot>
 requires GravityModel<G, typename A::scalar>
@@ -198,9 +198,10 @@ class RigidBody6 {
     return x;
   }
 
-  /// \brief Throws `InputError` for a phase whose stage gives no mass properties, or that steers
-  /// by generalized acceleration (whose equations solve for the attitude the forces need, which
-  /// an autopilot cannot follow); the phase engine checks each phase's data with it.
+  /// \brief Throws `InputError` for a phase whose stage gives no mass properties, that steers by
+  /// generalized acceleration (whose equations solve for the attitude the forces need, which an
+  /// autopilot cannot follow), or that lacks a constant-thrust rocket the flight control gimbals;
+  /// the phase engine checks each phase's data with it.
   void check_phase(const Data& active) const {
     if constexpr (kGimbals) {
       for (std::size_t e = 0; e < active.gimbal_point.size(); ++e) {  // the 15 engines a phase may have
@@ -346,8 +347,8 @@ class RigidBody6 {
 
   /// Adds the flight control's part to `moment` and `derivative`: its effectors' force (within
   /// the ground constraint), moment and propellant flow, then its response to the guidance's
-  /// attitude error (a commanded moment, its states' rates); with `Full` the attitude error, the
-  /// total moment and the sensed acceleration with the jets' force go into `known`.
+  /// attitude error (a commanded moment, its states' rates); the sensed acceleration in `known`
+  /// includes the effectors' force, and with `Full` the attitude error and the total moment go in.
   template <bool Full>
   void controlled(const Data& active, const T& t, const State& x, const Vector3<Eci, T>& v_air,
                   const Rotation<Body, Eci, T>& C_body_eci, const MassPropertiesAt<T>& mass,

@@ -23,7 +23,7 @@ struct SimulationOptions {
   double max_altitude = std::numeric_limits<double>::infinity();
   std::size_t max_steps = 10'000'000;  ///< per phase; more is an error
   /// The samples a run stores (one per step, or per `sample_interval`, and two per event), a
-  /// bound on its memory (a 3DOF sample is 1120 bytes: about 1.1 GB by default); more is an error
+  /// bound on its memory (a 3DOF sample is 1192 bytes: about 1.2 GB by default); more is an error
   /// that names the step.
   std::size_t max_samples = 1'000'000;
   /// s: 0 stores a sample after every step; a positive interval stores a step's sample only when
