@@ -103,10 +103,10 @@ Stage orbiter() {
        Term{post::Table<0>(-2.0), {}, "nondimensional_pitch_rate"}},
       {Term{per_degree(0.0005), {}, "sideslip_angle"}, Term{per_degree(-0.0002), {}, "aileron_deflection"},
        Term{post::Table<0>(-0.5), {}, "nondimensional_yaw_rate"}});
-  // WGTSG = 182 986 lb, all of it structure (no engine burns; the yaw jets' propellant is a part).
+  // WGTSG = 182 986 lb, of it 1 000 lb the yaw jets' propellant (no engine burns).
   // Inertia of an entry orbiter (plausible, slug ft^2): Ixx 1.0e6, Iyy 7.0e6, Izz 7.3e6, Ixz 1.8e5.
-  return {182986.0 * kPoundMass,
-          0.0,
+  return {181986.0 * kPoundMass,
+          1000.0 * kPoundMass,
           {},
           std::move(forces),
           post::MassProperties<>({}, post::inertia_tensor(1.0e6 * kSlugFoot2, 7.0e6 * kSlugFoot2, 7.3e6 * kSlugFoot2,
@@ -179,9 +179,10 @@ post::SimulationOptions deck_options(double sample_interval) {
   return options;
 }
 
-/// A logged point of sample `s` (the yaw jets' signed thrust `yaw_jets`, lbf).
+/// A logged point of sample `s` (the yaw jets' signed thrust `yaw_jets`, lbf), the commands from
+/// the guidance's `alpha` and `bank` schedules.
 template <class Sample>
-Point point(const Sample& s, double yaw_jets) {
+Point point(const Sample& s, double yaw_jets, const post::SteeringTable<>& alpha, const post::SteeringTable<>& bank) {
   const auto& v = s.variables;
   const double psf = kPoundForce / kSquareFoot;
   return {v.time,
@@ -192,10 +193,10 @@ Point point(const Sample& s, double yaw_jets) {
           v.geocentric_latitude / kDegree,
           v.longitude / kDegree,
           v.angle_of_attack / kDegree,
-          alpha_schedule().table(v.relative_speed) / kDegree,
+          alpha.table(v.relative_speed) / kDegree,
           v.sideslip_angle / kDegree,
           v.bank_angle / kDegree,
-          bank_schedule().table(v.time) / kDegree,
+          bank.table(v.time) / kDegree,
           v.body_roll_rate / kDegree,
           v.body_pitch_rate / kDegree,
           v.body_yaw_rate / kDegree,
@@ -222,8 +223,9 @@ Flight fly(double step, double sample_interval) {
     return fired.thrust / kPoundForce;
   };
   Flight flight{{}, static_cast<long>(result.phase_evaluations.back())};
+  const post::SteeringTable<> alpha = alpha_schedule(), bank = bank_schedule();
   for (const auto& s : result.samples)
-    flight.points.push_back(point(s, jet_thrust(s.state, 2) - jet_thrust(s.state, 3)));
+    flight.points.push_back(point(s, jet_thrust(s.state, 2) - jet_thrust(s.state, 3), alpha, bank));
   return flight;
 }
 
@@ -233,8 +235,9 @@ Flight fly_steered(double step, double sample_interval) {
                                    post::PointMassGravity<>(earth.gravitational_parameter));
   const auto result = simulator.run({entry_phase(step)}, deck_options(sample_interval));
   Flight flight{{}, static_cast<long>(result.phase_evaluations.back())};
+  const post::SteeringTable<> alpha = alpha_schedule(), bank = bank_schedule();
   for (const auto& s : result.samples)
-    flight.points.push_back(point(s, 0.0));
+    flight.points.push_back(point(s, 0.0, alpha, bank));
   return flight;
 }
 

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -51,37 +52,33 @@ Stage rocket() {
 
 }  // namespace
 
-TEST_CASE("a pitch program turning at rate rho is followed with the steady lag 2 zeta rho / w_n") {
-  const double wn = 8.0, zeta = 0.7, rho = 0.02;
-  const auto result = piloted(pilot(wn, zeta))
-                          .run({{.name = "turn",
-                                 .stage = rocket(),
-                                 .pitch = post::SteeringPolynomial<>{0.0, {rho}},
-                                 .step = 0.002,
-                                 .end = {"time", 10.0}}});
-  // After 5 s, 28 time constants 1 / (zeta w_n), the start's transient is gone (e^-28).
-  for (const auto& s : result.samples) {
-    if (s.variables.time < 5.0) continue;
-    CHECK(s.variables.attitude_error == doctest::Approx(2.0 * zeta * rho / wn).epsilon(1e-6));
-    CHECK(s.variables.body_pitch_rate == doctest::Approx(rho).epsilon(1e-6));  // the pitch turns about y_B
-  }
+/// The samples after 5 s (28 time constants 1 / (zeta w_n): the start's transient is gone, e^-28)
+/// of a pitch program turning at `rho` rad/s, tracked by `autopilot`.
+static std::vector<post::FlightVariables<>> turning(const post::AttitudeAutopilot<>& autopilot, double rho) {
+  const auto result = piloted(autopilot).run({{.name = "turn",
+                                               .stage = rocket(),
+                                               .pitch = post::SteeringPolynomial<>{0.0, {rho}},
+                                               .step = 0.002,
+                                               .end = {"time", 10.0}}});
+  std::vector<post::FlightVariables<>> settled;
+  for (const auto& s : result.samples)
+    if (s.variables.time >= 5.0) settled.push_back(s.variables);
+  return settled;
 }
 
-TEST_CASE("with the commanded rate fed forward, a turning command is followed without the lag") {
+TEST_CASE("a pitch program turning at rate rho is followed with the steady lag 2 zeta rho / w_n, none fed forward") {
   const double wn = 8.0, zeta = 0.7, rho = 0.02;
+  for (const auto& v : turning(pilot(wn, zeta), rho)) {
+    CHECK(v.attitude_error == doctest::Approx(2.0 * zeta * rho / wn).epsilon(1e-6));
+    CHECK(v.body_pitch_rate == doctest::Approx(rho).epsilon(1e-6));  // the pitch turns about y_B
+  }
+  // With the commanded rate fed forward, what remains of the lag (3.5e-3 rad) is the central
+  // difference's and the integration's error.
   post::AttitudeAutopilot<> fed = pilot(wn, zeta);
   fed.rate = post::CommandRate::fed_forward;
-  const auto result = piloted(fed).run({{.name = "turn",
-                                         .stage = rocket(),
-                                         .pitch = post::SteeringPolynomial<>{0.0, {rho}},
-                                         .step = 0.002,
-                                         .end = {"time", 10.0}}});
-  // The start's transient is gone after 5 s; what remains of the lag 2 zeta rho / w_n = 3.5e-3 rad
-  // is the central difference's and the integration's error.
-  for (const auto& s : result.samples) {
-    if (s.variables.time < 5.0) continue;
-    CHECK(s.variables.attitude_error < 1e-9);
-    CHECK(s.variables.body_pitch_rate == doctest::Approx(rho).epsilon(1e-9));
+  for (const auto& v : turning(fed, rho)) {
+    CHECK(v.attitude_error < 1e-9);
+    CHECK(v.body_pitch_rate == doctest::Approx(rho).epsilon(1e-9));
   }
 }
 

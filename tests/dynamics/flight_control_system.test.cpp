@@ -148,6 +148,11 @@ TEST_CASE("a reaction jet through the centre of mass flies the rocket equation a
   CHECK(lit.final.state.body_rates.norm() < 1e-15);
   CHECK(lit.final.variables.reaction_control_thrust == doctest::Approx(thrust));
   CHECK(lit.final.variables.sensed_acceleration == doctest::Approx(thrust / m1).epsilon(1e-12));
+  // With 1 kg of propellant the jet runs dry after 3.9 s: firing on is an error, not a lighter structure.
+  auto dry = hold(duration, 0.01);
+  dry.stage->propellant_mass = 1.0;
+  CHECK_THROWS_WITH_AS(simulator(control).run({dry}), doctest::Contains("jets have burned the stage's propellant"),
+                       post::DomainError);
 }
 
 TEST_CASE("jet couples under attitude and rate feedback make the second-order loop their gains say") {

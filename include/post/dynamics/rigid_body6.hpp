@@ -347,7 +347,8 @@ class RigidBody6 {
 
   /// Adds the flight control's part to `moment` and `derivative`: its effectors' force (within
   /// the ground constraint), moment and propellant flow, then its response to the guidance's
-  /// attitude error (a commanded moment, its states' rates); the sensed acceleration in `known`
+  /// attitude error (a commanded moment, its states' rates); jets firing on a stage whose
+  /// propellant is gone are a `DomainError`; the sensed acceleration in `known`
   /// includes the effectors' force, and with `Full` the attitude error and the total moment go in.
   template <bool Full>
   void controlled(const Data& active, const T& t, const State& x, const Vector3<Eci, T>& v_air,
@@ -359,6 +360,12 @@ class RigidBody6 {
     moment += effected.moment;
     derivative.velocity += C_body_eci.inverse_times(effected.force) / x.mass;
     constrain(active.constraint, environment_.planet(), x.position, x.velocity, derivative.velocity);
+    if (effected.mass_flow > T(0) && x.mass <= active.stage.structure_mass) {
+      std::ostringstream problem;
+      problem << "the flight control's jets have burned the stage's propellant: its mass is " << x.mass
+              << " kg at t = " << t << " s, its structure " << active.stage.structure_mass << " kg";
+      throw DomainError(problem.str(), "give the stage the jets' propellant (Stage::propellant_mass)");
+    }
     derivative.mass -= effected.mass_flow;
     if (Full || active.computes_load_rate) {
       const Vector3<Body, T> sensed = (rates.thrust + rates.aerodynamic + effected.force) / x.mass;
