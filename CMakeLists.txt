@@ -38,6 +38,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/post-config.cmake
 
 if(POST_BUILD_TESTS OR POST_BUILD_EXAMPLES OR POST_BUILD_BENCHMARKS)
   include(cmake/post-project-options.cmake)
+  # MPI is optional: where found, the studies' MPI runs (post/study/mpi_study.hpp) are built and
+  # tested; not under the sanitizers (Open MPI's own allocations are not ours to chase).
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND AND NOT POST_SANITIZE)
+    set(POST_WITH_MPI ON)
+    message(STATUS "post: MPI found (${MPIEXEC_EXECUTABLE}): the MPI study runs are built")
+  else()
+    set(POST_WITH_MPI OFF)
+    message(STATUS "post: the MPI study runs are not built (MPI not found, or sanitizing)")
+  endif()
   if(POST_BUILD_TESTS)
     enable_testing()
   endif()

@@ -17,10 +17,15 @@ endif()
 
 # One program per capability; each writes its results (CSV/JSON) and a plot.
 foreach(example atmosphere_profile sample_ascent ascent_optimization entry_targeting cruise_point_performance
-    ssto_entry orbital_elements transtage_transfer geostationary_decomposition nesc_check_cases sixdof_entry)
+    ssto_entry orbital_elements transtage_transfer geostationary_decomposition nesc_check_cases sixdof_entry
+    ascent_dispersions ascent_sweep)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE post_example_parts post_project_options)
 endforeach()
+if(POST_WITH_MPI)
+  target_link_libraries(ascent_dispersions PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ascent_dispersions PRIVATE POST_HAVE_MPI)
+endif()
 
 if(POST_BUILD_TESTS)
   # The JSON interface: 5003.9359 m geometric is 5 km' geopotential, T_M = 288.15 - 6.5 x 5 K.
@@ -101,6 +106,28 @@ if(POST_BUILD_TESTS)
   add_test(NAME example_ssto_entry_files COMMAND ssto_entry --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ssto_entry_output)
   set_tests_properties(example_ssto_entry_files PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*run_2_departure/search.json.*wrote .*profile.csv")
+  # The dispersion study: its summary, its files, and 2 MPI processes bit-identical to 1 thread.
+  add_test(NAME example_ascent_dispersions_json COMMAND ascent_dispersions --runs 40 --json)
+  set_tests_properties(example_ascent_dispersions_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "^\\{\"runs\": 40, \"failed\": 0, \"outputs\": \\{\"time_s\": \\{\"mean\": ")
+  add_test(NAME example_ascent_dispersions_files
+    COMMAND ascent_dispersions --runs 40 --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_dispersions_output)
+  set_tests_properties(example_ascent_dispersions_files PROPERTIES
+    PASS_REGULAR_EXPRESSION "bit-identical on 1 and 2 threads.*wrote .*runs.csv.*wrote .*summary.json")
+  # The sweep: due east from 28.5 deg latitude the orbit's inclination is the latitude.
+  add_test(NAME example_ascent_sweep_json COMMAND ascent_sweep --json)
+  set_tests_properties(example_ascent_sweep_json PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"launch_azimuth_deg\": 90, \"payload_kg\": 0, [^}]*\"inclination_deg\": 28\\.(5}|50000|49999)")
+  add_test(NAME example_ascent_sweep_files COMMAND ascent_sweep --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_sweep_output)
+  set_tests_properties(example_ascent_sweep_files PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*sweep.csv")
+  if(POST_WITH_MPI)
+    add_test(NAME example_ascent_dispersions_mpi
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:ascent_dispersions>
+        --runs 200 --output-dir ${CMAKE_CURRENT_BINARY_DIR}/ascent_dispersions_mpi_output)
+    set_tests_properties(example_ascent_dispersions_mpi PROPERTIES
+      PASS_REGULAR_EXPRESSION "bit-identical on 1 thread and 2 MPI processes"
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endif()
   # Bad command lines and unwritable folders are reported errors (exit 1 or 2), never crashes or
   # false "wrote" lines.
   set(expect_error ${PROJECT_SOURCE_DIR}/tests/support/expect_error.cmake)

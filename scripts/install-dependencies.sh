@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages post needs to build, test, benchmark and plot, skipping those
 # already installed. Run as root (or with sudo). Safe to run again. With --peers it also installs
 # the benchmarks' peers: SUNDIALS (libsundials-dev, large: it brings MPI and PETSc), the CVODE
-# peer of the integrator suite, and NLopt (libnlopt-cxx-dev), the SLSQP peer of the optimizer.
+# peer of the integrator suite, NLopt (libnlopt-cxx-dev), the SLSQP peer of the optimizer, and
+# Open MPI, with which the studies' runs across processes are built and tested.
 set -euo pipefail
 
 packages=(
@@ -16,6 +17,7 @@ packages=(
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(libsundials-dev)   # CVODE, a peer in benchmarks/integrators
   packages+=(libnlopt-cxx-dev)  # SLSQP, a peer in benchmarks/optimizer_ratios
+  packages+=(libopenmpi-dev openmpi-bin)  # MPI: post/study/mpi_study.hpp, ascent_dispersions under mpiexec
 fi
 
 missing=()

@@ -22,8 +22,11 @@ if(POST_SANITIZE)
   set_tests_properties(trajectory_random_inputs PROPERTIES ENVIRONMENT POST_RANDOM_CASES=400)
 endif()
 
-# Every public header compiles on its own.
+# Every public header compiles on its own (the MPI one with MPI, where found).
 file(GLOB_RECURSE post_public_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/post/*.hpp)
+if(NOT POST_WITH_MPI)
+  list(FILTER post_public_headers EXCLUDE REGEX "/study/mpi_study\\.hpp$")
+endif()
 set(header_check_sources)
 foreach(header IN LISTS post_public_headers)
   file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR}/include ${header})
@@ -34,6 +37,19 @@ foreach(header IN LISTS post_public_headers)
 endforeach()
 add_library(post_header_check OBJECT ${header_check_sources})
 target_link_libraries(post_header_check PRIVATE post::post post_project_options)
+if(POST_WITH_MPI)
+  target_link_libraries(post_header_check PRIVATE MPI::MPI_CXX)
+  # A study on 2 MPI processes: results bit-identical to 1 and 2 threads, disagreeing processes
+  # refused, a failed run reported on every process.
+  add_executable(test_study_mpi_study study/mpi_study.cpp)
+  target_link_libraries(test_study_mpi_study PRIVATE post_example_simulators doctest::doctest post_project_options
+    MPI::MPI_CXX)
+  target_include_directories(test_study_mpi_study PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  add_test(NAME study_mpi_study
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_study_mpi_study>)
+  set_tests_properties(study_mpi_study PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    TIMEOUT 300)
+endif()
 
 # find_package(post) works from an installed tree: install into a staging prefix, then
 # configure, build and run tests/downstream against it.

@@ -111,10 +111,10 @@ TEST_CASE("a run draws the same replayed alone, and a study flies the same on on
     return result.final.variables.time;
   };
   post::ThreadPool one(1), two(2);
-  const auto serial = post::run_dispersed(study, 0, 40, one, fly);
-  const auto parallel = post::run_dispersed(study, 0, 40, two, fly);
+  const auto serial = post::run_study(study, 0, 40, one, fly);
+  const auto parallel = post::run_study(study, 0, 40, two, fly);
   CHECK(serial == parallel);
-  CHECK(post::run_dispersed(study, 17, 1, two, fly).front() == serial[17]);
+  CHECK(post::run_study(study, 17, 1, two, fly).front() == serial[17]);
   // The flat, non-turning Earth's t = 2 v sin(gamma) / g to its error, about 1 % (the turning
   // Earth's centrifugal and Coriolis terms, the 10 m start).
   const auto v = study.draw(3);

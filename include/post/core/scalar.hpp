@@ -9,7 +9,7 @@
 namespace post {
 
 /// \brief A real number type the library can compute with: `double` (the default), `float`,
-/// `long double`, or a user type such as a dual number (tests/support/dual.hpp is one).
+/// `long double`, or a user type such as the dual number `Dual<N>` (core/dual.hpp).
 ///
 /// Valid expressions: the four arithmetic operators, `<` and `==`, and construction from a
 /// `double` constant. The library also calls, unqualified after `using std::sqrt;` and so on (so

@@ -18,101 +18,16 @@
 #include <vector>
 
 #include "post/core/error.hpp"
-#include "post/core/one_of.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/fwd.hpp"
 #include "post/optimize/nonlinear_program.hpp"
+#include "post/trajectory/input_handle.hpp"
 #include "post/trajectory/phase.hpp"
 #include "post/trajectory/simulation_options.hpp"
 #include "post/trajectory/simulation_result.hpp"
 #include "post/vehicle/flight_variables.hpp"
 
 namespace post {
-
-/// \brief A steering channel.
-enum class SteeringChannel { roll, yaw, pitch };
-
-/// \brief Handles: what a control sets. Phases are named; the control first acts in that phase.
-namespace control {
-
-/// The coefficient of `power` (0: the constant term, 1: the rate, ...) of a phase's steering
-/// polynomial on `channel` (rad per unit of its variable to the power).
-struct SteeringCoefficient {
-  std::string phase;
-  SteeringChannel channel = SteeringChannel::pitch;
-  std::size_t power = 1;
-};
-
-/// The target angle (rad) of a phase's piecewise-linear steering on `channel` (`SteeringToEvent`,
-/// POST's DBANK, DALPHA, ...) or of its reorientation at a rate (`SteeringAtRate`).
-struct SteeringTarget {
-  std::string phase;
-  SteeringChannel channel = SteeringChannel::roll;
-};
-
-/// The value of the criterion that ends a phase (POST lets an event's time or latitude vary).
-struct EndValue {
-  std::string phase;
-};
-
-/// The launch mass (kg): the first stage's structure is set so that structure plus propellant
-/// (plus the first phase's payload) is the value.
-struct LaunchMass {};
-
-/// A stage's structure or propellant mass (kg), in the phase that gives the stage.
-struct StageStructure {
-  std::string phase;
-};
-struct StagePropellant {
-  std::string phase;
-};
-
-/// The mass jettisoned at a phase's start event (kg).
-struct JettisonMass {
-  std::string phase;
-};
-
-/// The payload given at a phase's start event (kg; POST's WPLD as an independent variable).
-struct Payload {
-  std::string phase;
-};
-
-/// A value of the start (`LaunchSite`: latitude, longitude, altitude, relative speed,
-/// flight-path angle or heading), which acts from the first phase.
-struct Start {
-  double LaunchSite<>::*field;
-};
-
-/// The y-value at `index` of a phase's steering table on `channel` (rad).
-struct SteeringTableValue {
-  std::string phase;
-  SteeringChannel channel = SteeringChannel::pitch;
-  std::size_t index = 0;
-};
-
-/// The table multiplier of an aerodynamic coefficient of the stage a phase gives: coefficient 0
-/// (C_D or C_A), 1 (C_L or C_N) or 2 (C_Y), and for coefficient sums the term (seed eq. 16's
-/// multipliers).
-struct AerodynamicMultiplier {
-  std::string phase;
-  std::size_t coefficient = 0;
-  std::size_t term = 0;
-};
-
-/// A value of the impulsive burn at a phase's start (`ImpulsiveBurn`): its speed change (m/s),
-/// propellant (kg) or target speed (m/s), whichever form the burn has, or its pitch or yaw (rad).
-struct Impulse {
-  enum class Value { amount, pitch, yaw };
-  std::string phase;
-  Value value = Value::amount;
-};
-
-}  // namespace control
-
-using ControlHandle =
-    std::variant<control::SteeringCoefficient, control::SteeringTarget, control::EndValue, control::LaunchMass,
-                 control::StageStructure, control::StagePropellant, control::JettisonMass, control::Payload,
-                 control::Start, control::SteeringTableValue, control::AerodynamicMultiplier, control::Impulse>;
 
 /// \brief An independent variable: what it sets, its initial value and perturbation in the
 /// user's unit (`unit` SI units each, e.g. kRadiansPerDegree for a rate in deg/s), its scale
@@ -197,7 +112,11 @@ class TrajectoryProblem {
                     SimulationOptions options = {}) = delete;
   TrajectoryProblem(const Simulator& simulator, std::vector<Phase> phases, SearchFormulation formulation,
                     SimulationOptions options = {})
-      : simulator_(simulator), phases_(std::move(phases)), formulation_(std::move(formulation)), options_(options) {
+      : simulator_(simulator),
+        phases_(std::move(phases)),
+        formulation_(std::move(formulation)),
+        handles_(phases_, named_handles(formulation_)),
+        options_(options) {
     if (formulation_.controls.empty()) throw InputError("the search has no controls", "give at least one control");
     for (const Control& c : formulation_.controls) {
       if (!(c.perturbation != 0.0) || !std::isfinite(c.perturbation) || !std::isfinite(c.initial) || !(c.unit > 0.0) ||
@@ -207,8 +126,6 @@ class TrajectoryProblem {
                              "positive unit and scale",
                          "give them in the control's unit");
       }
-      entry_phase_.push_back(std::visit([&](const auto& handle) { return phase_of(handle, c.name); }, c.handle));
-      moves_start_ = moves_start_ || std::holds_alternative<control::Start>(c.handle);
     }
     for (const Target& t : formulation_.targets) {
       specs_.push_back({t.variable + (t.over ? describe(*t.over) : describe(t.at)), t.relation, t.value, t.tolerance});
@@ -224,7 +141,7 @@ class TrajectoryProblem {
     }
     // Check that every handle can be applied to these phases, and the start made.
     apply(initial());
-    if (moves_start_) site(initial()).validate();
+    if (handles_.moves_start()) site(initial()).validate();
   }
 
   std::size_t control_count() const { return formulation_.controls.size(); }
@@ -253,20 +170,12 @@ class TrajectoryProblem {
   }
   const std::vector<ConstraintSpec>& constraints() const { return specs_; }
   /// The phase (index) where control `j` first acts: perturbed runs restart there.
-  std::size_t entry_phase(std::size_t j) const { return entry_phase_[j]; }
+  std::size_t entry_phase(std::size_t j) const { return handles_.entry_phase(j); }
   const std::vector<Phase>& phases() const { return phases_; }
   const Simulator& simulator() const { return simulator_; }
 
   /// The phases with the controls `u` (user units) applied, each to the phase it enters.
-  std::vector<Phase> apply(const Eigen::VectorXd& u) const {
-    std::vector<Phase> phases = phases_;
-    for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
-      const Control& c = formulation_.controls[j];
-      const double value = u[static_cast<Eigen::Index>(j)] * c.unit;
-      std::visit([&](const auto& handle) { set(handle, c.name, value, phases[entry_phase_[j]]); }, c.handle);
-    }
-    return phases;
-  }
+  std::vector<Phase> apply(const Eigen::VectorXd& u) const { return handles_.apply(phases_, si(u)); }
 
   Nominal evaluate(const Eigen::VectorXd& u) const {
     Result result = fly(u, [&](const Simulator& s) { return s.run(apply(u), options_); });
@@ -278,20 +187,11 @@ class TrajectoryProblem {
   /// from the nominal's start of the phase where `j` first acts, and equals a full run to the bit.
   Evaluation evaluate_perturbed(const Nominal& nominal, const Eigen::VectorXd& u, std::size_t j) const {
     return read(
-        fly(u, [&](const Simulator& s) { return s.rerun_from(nominal.result, entry_phase_[j], apply(u), options_); }));
+        fly(u, [&](const Simulator& s) { return s.rerun_from(nominal.result, entry_phase(j), apply(u), options_); }));
   }
 
   /// The start with the `control::Start` controls of `u` applied.
-  LaunchSite<> site(const Eigen::VectorXd& u) const {
-    LaunchSite<> site = simulator_.site();
-    for (std::size_t j = 0; j < formulation_.controls.size(); ++j) {
-      const Control& c = formulation_.controls[j];
-      if (const auto* start = std::get_if<control::Start>(&c.handle)) {
-        site.*(start->field) = u[static_cast<Eigen::Index>(j)] * c.unit;
-      }
-    }
-    return site;
-  }
+  LaunchSite<> site(const Eigen::VectorXd& u) const { return handles_.site(simulator_.site(), si(u)); }
 
   /// The objective and dependent variables of a flown trajectory.
   Evaluation read(const Result& result) const {
@@ -427,6 +327,18 @@ class TrajectoryProblem {
     throw InputError("there is no phase named '" + name + "' (used by " + what + ")", "name one of the phases");
   }
 
+  static std::vector<NamedHandle> named_handles(const SearchFormulation& formulation) {
+    std::vector<NamedHandle> handles;
+    for (const Control& c : formulation.controls)
+      handles.push_back({"the control " + c.name, c.handle});
+    return handles;
+  }
+
+  /// Control j's value of `u` in SI units.
+  auto si(const Eigen::VectorXd& u) const {
+    return [&](std::size_t j) { return u[static_cast<Eigen::Index>(j)] * formulation_.controls[j].unit; };
+  }
+
   template <class F>
   Eigen::VectorXd column(const F& f) const {
     Eigen::VectorXd v(static_cast<Eigen::Index>(formulation_.controls.size()));
@@ -438,149 +350,15 @@ class TrajectoryProblem {
   /// `flight(simulator)` on the simulator, or, when controls move the start, on a copy from there.
   template <class Flight>
   Result fly(const Eigen::VectorXd& u, const Flight& flight) const {
-    if (!moves_start_) return flight(simulator_);
+    if (!handles_.moves_start()) return flight(simulator_);
     return flight(simulator_.with_site(site(u)));
-  }
-
-  std::size_t phase_of(const control::LaunchMass&, const std::string&) const { return 0; }
-  std::size_t phase_of(const control::Start&, const std::string&) const { return 0; }
-  template <class Handle>
-  std::size_t phase_of(const Handle& handle, const std::string& name) const {
-    return phase_index(handle.phase, "the control " + name);
-  }
-
-  static std::optional<typename Phase::Law>& channel(Phase& phase, SteeringChannel which) {
-    switch (which) {
-      case SteeringChannel::roll:
-        return phase.roll;
-      case SteeringChannel::yaw:
-        return phase.yaw;
-      case SteeringChannel::pitch:
-        break;
-    }
-    return phase.pitch;
-  }
-
-  template <class Law>
-  Law& law(Phase& phase, SteeringChannel which, const std::string& name, const char* kind) const {
-    auto& steering = channel(phase, which);
-    Law* found = steering ? model_if<Law>(*steering) : nullptr;
-    if (!found) {
-      throw InputError("the control " + name + " sets a value of a " + kind + ", but phase '" + phase.name +
-                           "' gives no such steering on that channel",
-                       std::string("give the phase a ") + kind + " on the channel");
-    }
-    return *found;
-  }
-
-  void set(const control::SteeringCoefficient& h, const std::string& name, double value, Phase& phase) const {
-    auto& polynomial = law<SteeringPolynomial<double>>(phase, h.channel, name, "steering polynomial");
-    if (h.power == 0) {
-      polynomial.c0 = value;
-    } else if (h.power <= polynomial.coefficients.size()) {
-      polynomial.coefficients[h.power - 1] = value;
-    } else {
-      throw InputError(
-          "the control " + name + " sets power " + std::to_string(h.power) + " of a cubic steering polynomial",
-          "give a power from 0 to 3");
-    }
-  }
-  void set(const control::SteeringTarget& h, const std::string& name, double value, Phase& phase) const {
-    auto& steering = channel(phase, h.channel);
-    if (auto* turn = steering ? model_if<SteeringAtRate<double>>(*steering) : nullptr) {
-      turn->target = value;
-    } else {
-      law<SteeringToEvent<double>>(phase, h.channel, name, "piecewise-linear steering or reorientation at a rate")
-          .target = value;
-    }
-  }
-  void set(const control::SteeringTableValue& h, const std::string& name, double value, Phase& phase) const {
-    auto& table = law<SteeringTable<double>>(phase, h.channel, name, "steering table");
-    if (h.index >= table.table.values().size()) {
-      throw InputError("the control " + name + " sets value " + std::to_string(h.index) + " of a table of " +
-                           std::to_string(table.table.values().size()),
-                       "give an index into the table");
-    }
-    table.table.set_value(h.index, value);
-  }
-  void set(const control::EndValue&, const std::string&, double value, Phase& phase) const { phase.end.value = value; }
-  void set(const control::LaunchMass&, const std::string& name, double value, Phase& phase) const {
-    auto& stage = require_stage(phase, name);
-    stage.structure_mass = value - stage.propellant_mass - phase.payload_mass.value_or(0.0);
-  }
-  void set(const control::StageStructure&, const std::string& name, double value, Phase& phase) const {
-    require_stage(phase, name).structure_mass = value;
-  }
-  void set(const control::StagePropellant&, const std::string& name, double value, Phase& phase) const {
-    require_stage(phase, name).propellant_mass = value;
-  }
-  void set(const control::Start&, const std::string&, double, Phase&) const {}
-  void set(const control::JettisonMass&, const std::string&, double value, Phase& phase) const {
-    phase.jettison_mass = value;
-  }
-  void set(const control::Payload&, const std::string&, double value, Phase& phase) const {
-    phase.payload_mass = value;
-  }
-
-  void set(const control::Impulse& h, const std::string& name, double value, Phase& phase) const {
-    if (!phase.impulse) {
-      throw InputError("the control " + name + " sets an impulsive burn, but phase '" + phase.name + "' gives none",
-                       "give the phase an ImpulsiveBurn (PhaseInput::impulse)");
-    }
-    ImpulsiveBurn<double>& burn = *phase.impulse;
-    switch (h.value) {
-      case control::Impulse::Value::pitch:
-        burn.pitch = value;
-        return;
-      case control::Impulse::Value::yaw:
-        burn.yaw = value;
-        return;
-      case control::Impulse::Value::amount:
-        break;
-    }
-    for (std::optional<double>* form : {&burn.delta_v, &burn.propellant, &burn.target_speed}) {
-      if (*form) {
-        *form = value;
-        return;
-      }
-    }
-    throw InputError("the control " + name + " sets the amount of the impulsive burn at phase '" + phase.name +
-                         "', which gives no delta_v, propellant or target_speed",
-                     "give the burn one of the three");
-  }
-  void set(const control::AerodynamicMultiplier& h, const std::string& name, double value, Phase& phase) const {
-    auto& stage = require_stage(phase, name);
-    if (!stage.aerodynamics) {
-      throw InputError("the control " + name + " sets an aerodynamic multiplier, but the stage phase '" + phase.name +
-                           "' gives has no aerodynamics",
-                       "point it at a phase whose stage has aerodynamic tables");
-    }
-    if (auto* tables = model_if<LiftDragAerodynamics<double>>(*stage.aerodynamics)) {
-      if (h.coefficient > 1 || h.term != 0) {
-        throw InputError("the control " + name + " sets coefficient " + std::to_string(h.coefficient) + ", term " +
-                             std::to_string(h.term) + " of lift/drag tables",
-                         "give coefficient 0 (drag) or 1 (lift), term 0");
-      }
-      h.coefficient == 0 ? tables->set_drag_multiplier(value) : tables->set_lift_multiplier(value);
-    } else if (auto* sums = model_if<CoefficientAerodynamics<double>>(*stage.aerodynamics)) {
-      sums->set_multiplier(h.coefficient, h.term, value);
-    }
-  }
-
-  static auto& require_stage(Phase& phase, const std::string& name) {
-    if (!phase.stage) {
-      throw InputError("the control " + name + " acts on a stage, but phase '" + phase.name + "' gives no stage",
-                       "point it at a phase that gives a stage");
-    }
-    return *phase.stage;
   }
 
   const Simulator& simulator_;
   std::vector<Phase> phases_;
   SearchFormulation formulation_;
+  InputHandles<Phase> handles_;
   SimulationOptions options_;
-  std::vector<std::size_t> entry_phase_;
-  bool moves_start_ = false;
   std::vector<ConstraintSpec> specs_;
   std::vector<Reader> readers_;
   std::optional<Reader> objective_reader_;

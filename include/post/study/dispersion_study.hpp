@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -18,13 +19,20 @@
 #include "post/core/counter_random.hpp"
 #include "post/core/error.hpp"
 #include "post/study/distribution.hpp"
+#include "post/study/fingerprint.hpp"
+#include "post/trajectory/input_handle.hpp"
 
 namespace post {
 
-/// \brief One dispersed input: its name (for messages and output) and its distribution.
+/// \brief One dispersed input: its name (for messages and output), its distribution in the
+/// user's unit, and optionally the handle its value is written through (`StudyTrajectory`), in SI
+/// as `unit` times the drawn value (e.g. kRadiansPerDegree for a heading drawn in degrees). An
+/// input without a handle is the `fly` function's to use (a density multiplier, say).
 struct DispersedInput {
   std::string name;
   Distribution distribution;
+  std::optional<ControlHandle> handle;
+  double unit = 1.0;
 };
 
 /// \brief The draws of a study: run k's value of input j is the quantile of input j's
@@ -37,14 +45,33 @@ class DispersionStudy {
   /// semi-definite); empty: independent inputs
   DispersionStudy(std::uint64_t seed, std::vector<DispersedInput> inputs, const Eigen::MatrixXd& correlation = {})
       : seed_(seed), inputs_(std::move(inputs)) {
-    for (const DispersedInput& input : inputs_)
+    for (const DispersedInput& input : inputs_) {
       validate(input.distribution, "the dispersed input '" + input.name + "'");
+      if (!(input.unit > 0.0 && std::isfinite(input.unit)))
+        throw InputError("the dispersed input '" + input.name + "' has the unit " + std::to_string(input.unit),
+                         "give a finite unit > 0 (SI units per the input's unit)");
+    }
     factor_ = correlation.size() == 0 ? Eigen::MatrixXd::Identity(size(), size()) : factor(correlation);
   }
 
   std::size_t size() const { return inputs_.size(); }
   const std::vector<DispersedInput>& inputs() const { return inputs_; }
   std::uint64_t seed() const { return seed_; }
+
+  /// \brief A fingerprint of the study's seed, inputs (names, distributions, handles' kinds,
+  /// units) and correlation: equal for equal studies.
+  std::uint64_t fingerprint() const {
+    Fingerprint f;
+    f.add(seed_).add(static_cast<std::uint64_t>(size()));
+    for (const DispersedInput& input : inputs_) {
+      f.add(input.name).add(static_cast<std::uint64_t>(input.distribution.index())).add(input.unit);
+      f.add(static_cast<std::uint64_t>(input.handle ? input.handle->index() + 1 : 0));
+      std::visit([&](const auto& d) { add_parameters(f, d); }, input.distribution);
+    }
+    for (Eigen::Index k = 0; k < factor_.size(); ++k)
+      f.add(factor_.data()[k]);
+    return f.value();
+  }
 
   /// \brief Run `run`'s values of the inputs, in their order.
   std::vector<double> draw(std::uint64_t run) const {
@@ -64,6 +91,16 @@ class DispersionStudy {
   }
 
  private:
+  static void add_parameters(Fingerprint& f, const Normal& d) { f.add(d.mean).add(d.deviation); }
+  static void add_parameters(Fingerprint& f, const Uniform& d) { f.add(d.low).add(d.high); }
+  static void add_parameters(Fingerprint& f, const TruncatedNormal& d) {
+    f.add(d.mean).add(d.deviation).add(d.low).add(d.high);
+  }
+  static void add_parameters(Fingerprint& f, const TabulatedDistribution& d) {
+    for (std::size_t i = 0; i < d.values.size(); ++i)
+      f.add(d.values[i]).add(d.probabilities[i]);
+  }
+
   /// `L` with `L L^T = C` for a positive semi-definite `C`: `V sqrt(Lambda)` of its eigenvectors.
   Eigen::MatrixXd factor(const Eigen::MatrixXd& c) const {
     const auto n = static_cast<Eigen::Index>(size());
