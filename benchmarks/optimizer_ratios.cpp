@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include <post/optimize/differentiated_problem.hpp>
+
 #include "../examples/ascent_optimization_case.hpp"
 #include "ratio.hpp"
 
@@ -232,6 +234,15 @@ void against_slsqp(post::bench::Report& report, const Problem& problem) {
 
 }  // namespace
 
+/// A search's end on one line, and its iterations and trajectories as COUNT lines.
+void report_search(post::bench::Report& report, const std::string& name, const post::SearchResult& result,
+                   long iterations, long trajectories) {
+  std::printf("%s: %s at %.1f lb, P2 %.2g, CTHA %.4f deg\n", name.c_str(), post::to_string(result.status),
+              result.evaluation.objective / kPoundForce, result.p2, result.ctha_deg.value_or(0.0));
+  report.count(name + "_iterations", static_cast<long>(result.iterations.size() - 1), iterations);
+  report.count(name + "_trajectories", static_cast<long>(result.trajectory_runs), trajectories);
+}
+
 /// The projected gradient's iterations and trajectories on Example 1 from the far guess and from
 /// a start near POST's, each to the example's convergence test. The limits are today's counts,
 /// so that a change that costs more fails; issue 19's goals (15 and 10 iterations) are not met.
@@ -240,12 +251,33 @@ void convergence_counts(post::bench::Report& report, const sample_ascent::Simula
   for (const auto& [name, guess] : starts) {
     const Problem problem(simulator, phases(), formulation(guess));
     const post::SearchResult result = post::projected_gradient(problem, options());
-    const std::string prefix = std::string("example1_") + name;
-    std::printf("%s: %s at %.1f lb, P2 %.2g, CTHA %.4f deg\n", prefix.c_str(), post::to_string(result.status),
-                result.evaluation.objective / kPoundForce, result.p2, result.ctha_deg.value_or(0.0));
     const bool far = name[0] == 'f';
-    report.count(prefix + "_iterations", static_cast<long>(result.iterations.size() - 1), far ? 21 : 19);
-    report.count(prefix + "_trajectories", static_cast<long>(result.trajectory_runs), far ? 263 : 213);
+    report_search(report, std::string("example1_") + name, result, far ? 21 : 19, far ? 263 : 213);
+  }
+}
+
+/// Exact sensitivities (one run of Example 1 in dual numbers, nine directions) against forward
+/// differences (nine perturbed runs restarted from each control's phase): the time of one
+/// gradient (issue 15's goal 0.5), and the projected gradient's iterations and runs on them (a
+/// dual run counts as one trajectory; the limits are today's counts).
+void exact_sensitivities(post::bench::Report& report, const sample_ascent::Simulator& simulator) {
+  using D = post::Dual<9>;
+  const auto dual_simulator = sample_ascent::simulator<D, sample_ascent::Models>();
+  using Exact = post::DifferentiatedProblem<sample_ascent::Simulator, decltype(dual_simulator)>;
+  const std::pair<const char*, std::vector<double>> starts[] = {{"far", far_guess()}, {"near_post", near_post_guess()}};
+  for (const auto& [name, guess] : starts) {
+    const Exact problem(simulator, phases(), dual_simulator, phases<D, sample_ascent::Models>(), formulation(guess));
+    const post::SearchResult result = post::projected_gradient<post::ExactDifference>(problem, options());
+    const bool far = name[0] == 'f';
+    report_search(report, std::string("example1_exact_") + name, result, far ? 21 : 16, far ? 103 : 65);
+    if (far) continue;
+    const Eigen::VectorXd u = problem.initial();
+    const auto nominal = problem.evaluate(u);
+    post::ThreadPool one(1);
+    report.ratio(
+        "exact_gradient_vs_forward_differences", 0.5,
+        [&] { post::bench::keep(problem.exact_sensitivities(nominal, u).gradient[0]); },
+        [&] { post::bench::keep(post::sensitivities(problem, nominal, u, problem.perturbations(), one).gradient[0]); });
   }
 }
 
@@ -257,5 +289,6 @@ int main(int argc, char** argv) {
   restart_counts(report, problem);
   thread_ratio(report, problem);
   against_slsqp(report, problem);
+  exact_sensitivities(report, simulator);
   return report.exit_code();
 }

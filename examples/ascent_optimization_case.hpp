@@ -25,10 +25,12 @@ constexpr std::array<const char*, 8> kPitchPhases{"2", "3", "4", "5", "6", "7", 
 
 /// The sample ascent with staging by jettison: at phase 9 the first stage's dry mass (its
 /// structure less the whole second stage) is dropped and the second stage's propellant loaded.
-inline std::vector<post::PhaseInput<>> phases() {
-  auto phases = sample_ascent::phases();
-  const post::Stage<> first = sample_ascent::first_stage(), second = sample_ascent::second_stage();
-  post::PhaseInput<>& staging = phases[8];
+template <post::Scalar T = double, class Models = post::AllModels>
+std::vector<post::PhaseInput<T, Models>> phases() {
+  auto phases = sample_ascent::phases<T, Models>();
+  const post::Stage<T, Models> first = sample_ascent::first_stage<T, Models>();
+  const post::Stage<T, Models> second = sample_ascent::second_stage<T, Models>();
+  post::PhaseInput<T, Models>& staging = phases[8];
   staging.staging = post::Staging::keep_mass;
   staging.jettison_mass = first.structure_mass - (second.structure_mass + second.propellant_mass);
   return phases;

@@ -4,6 +4,7 @@
 
 #include "post/core/body_reference.hpp"
 #include "post/core/counter_random.hpp"
+#include "post/core/dual.hpp"
 #include "post/core/error.hpp"
 #include "post/core/euler.hpp"
 #include "post/core/frames.hpp"

@@ -5,6 +5,7 @@
 
 #include "post/optimize/davidon.hpp"
 #include "post/optimize/decomposition.hpp"
+#include "post/optimize/differentiated_problem.hpp"
 #include "post/optimize/function_model.hpp"
 #include "post/optimize/least_squares.hpp"
 #include "post/optimize/multiple_runs.hpp"

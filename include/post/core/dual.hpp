@@ -163,6 +163,13 @@ struct Dual {
   friend std::ostream& operator<<(std::ostream& out, const Dual& a) { return out << a.value; }
 };
 
+/// \brief Whether `T` is a `Dual`: code that must treat derivatives apart (an event's time,
+/// found by iteration) asks this.
+template <class T>
+inline constexpr bool is_dual = false;
+template <std::size_t N>
+inline constexpr bool is_dual<Dual<N>> = true;
+
 }  // namespace post
 
 /// Eigen's traits of a dual number: a real, signed, non-integer scalar costing about N + 1

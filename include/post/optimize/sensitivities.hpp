@@ -82,6 +82,19 @@ struct SymmetricDifference {
   static constexpr std::size_t runs_per_control = 2;
 };
 
+/// \brief Exact sensitivities, from the model's `exact_sensitivities(nominal, u)` (one run in
+/// dual numbers for all the controls: `DifferentiatedProblem`); no perturbed runs.
+struct ExactDifference {
+  static constexpr std::size_t runs_per_control = 0;
+};
+
+/// \brief A model that gives exact sensitivities at a nominal.
+template <class M>
+concept ExactlyDifferentiable = OptimizationModel<M> &&
+    requires(const M& model, const typename M::Nominal& nominal, const Eigen::VectorXd& u) {
+  { model.exact_sensitivities(nominal, u) } -> std::same_as<Sensitivities>;
+};
+
 /// \brief Forward differences with the perturbation sized automatically. A perturbation's move
 /// is the largest change it makes in a dependent variable, in that variable's tolerances, or in
 /// the objective, in units of `objective_unit` times the objective. A column whose move is below
@@ -134,13 +147,11 @@ std::vector<std::size_t> longest_first(const Model& model) {
   return order;
 }
 
-}  // namespace detail
-
-/// \brief The sensitivities at `nominal` (the model's evaluation at `u`) by the difference
-/// policy `Policy`, with perturbations `du` (in the controls' units), on the threads of `pool`.
-template <class Policy = ForwardDifference, OptimizationModel Model>
-Sensitivities sensitivities(const Model& model, const typename Model::Nominal& nominal, const Eigen::VectorXd& u,
-                            const Eigen::VectorXd& du, ThreadPool& pool, const Policy& policy = {}) {
+/// `sensitivities` by finite differences.
+template <class Policy, OptimizationModel Model>
+Sensitivities difference_sensitivities(const Model& model, const typename Model::Nominal& nominal,
+                                       const Eigen::VectorXd& u, const Eigen::VectorXd& du, ThreadPool& pool,
+                                       const Policy& policy) {
   const std::size_t m = model.control_count();
   const std::vector<ConstraintSpec>& specs = model.constraints();
   const auto n = static_cast<Eigen::Index>(specs.size());
@@ -242,6 +253,25 @@ Sensitivities sensitivities(const Model& model, const typename Model::Nominal& n
       set_column(j, runs[j * per], per == 2 ? &runs[j * per + 1] : nullptr);
   }
   return s;
+}
+
+}  // namespace detail
+
+/// \brief The sensitivities at `nominal` (the model's evaluation at `u`) by the difference
+/// policy `Policy`, with perturbations `du` (in the controls' units), on the threads of `pool`;
+/// or, for `ExactDifference`, the model's exact ones.
+template <class Policy = ForwardDifference, OptimizationModel Model>
+Sensitivities sensitivities(const Model& model, const typename Model::Nominal& nominal, const Eigen::VectorXd& u,
+                            const Eigen::VectorXd& du, ThreadPool& pool, const Policy& policy = {}) {
+  if constexpr (std::same_as<Policy, ExactDifference>) {
+    static_assert(ExactlyDifferentiable<Model>,
+                  "ExactDifference needs a model with exact_sensitivities(nominal, u), such as DifferentiatedProblem");
+    Sensitivities s = model.exact_sensitivities(nominal, u);
+    s.next_perturbations = du;
+    return s;
+  } else {
+    return detail::difference_sensitivities(model, nominal, u, du, pool, policy);
+  }
 }
 
 /// \brief The same on `threads` threads started for this call.

@@ -139,6 +139,12 @@ class TrajectoryProblem {
       }
       objective_reader_ = reader(formulation_.objective->variable, formulation_.objective->at);
     }
+    // A perturbed run is read at events only, unless a path constraint reads its samples: it
+    // stores no samples between events (storing them cost more than a run's arithmetic when two
+    // threads fly perturbed runs: each grows a buffer mapped afresh, page faults serialize them).
+    perturbed_options_ = options_;
+    if (std::none_of(readers_.begin(), readers_.end(), [](const Reader& r) { return r.span.has_value(); }))
+      perturbed_options_.sample_interval = std::numeric_limits<double>::max();
     // Check that every handle can be applied to these phases, and the start made.
     apply(initial());
     if (handles_.moves_start()) site(initial()).validate();
@@ -184,10 +190,12 @@ class TrajectoryProblem {
   }
 
   /// The run at `u`, which differs from the nominal's controls in control `j` only: it restarts
-  /// from the nominal's start of the phase where `j` first acts, and equals a full run to the bit.
+  /// from the nominal's start of the phase where `j` first acts, and its objective and dependent
+  /// variables equal a full run's to the bit.
   Evaluation evaluate_perturbed(const Nominal& nominal, const Eigen::VectorXd& u, std::size_t j) const {
-    return read(
-        fly(u, [&](const Simulator& s) { return s.rerun_from(nominal.result, entry_phase(j), apply(u), options_); }));
+    return read(fly(u, [&](const Simulator& s) {
+      return s.rerun_from(nominal.result, entry_phase(j), apply(u), perturbed_options_);
+    }));
   }
 
   /// The start with the `control::Start` controls of `u` applied.
@@ -203,7 +211,7 @@ class TrajectoryProblem {
     return e;
   }
 
- private:
+ protected:
   /// A dictionary variable at an event: the field, and the phase whose start it is or the
   /// interrupt (none of them: the end).
   struct Reader {
@@ -215,6 +223,48 @@ class TrajectoryProblem {
     bool maximum = false;
   };
 
+  /// Throws `DomainError` naming `what` when `result` stopped before its end.
+  template <class AnyResult>
+  static void require_flown(const AnyResult& result, const std::string& what) {
+    if (!result.termination.empty()) {
+      throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
+                        "bring the controls back into a range where the trajectory flies to its end");
+    }
+  }
+
+  /// The value of `field` at `r`'s event point of `result`, a run in any scalar (`field` of its
+  /// dictionary); not for path constraints.
+  template <class AnyResult, class Field>
+  auto read_at(const AnyResult& result, Field field, const Reader& r, const std::string& what) const {
+    require_flown(result, what);
+    if (!r.at.event.empty()) {
+      std::size_t seen = 0;
+      for (const auto& event : result.events) {
+        if (event.source.interrupt && event.name == r.at.event && seen++ == r.at.occurrence)
+          return event.after.variables.*field;
+      }
+      throw DomainError("the event '" + r.at.event + "' occurred " + std::to_string(seen) + " times, so " + what +
+                            " (at its occurrence " + std::to_string(r.at.occurrence) + ") is not reached",
+                        "check the event's criterion and values, or read an occurrence that happens");
+    }
+    if (!r.phase) return result.final.variables.*field;
+    if (*r.phase >= result.phase_starts.size()) {
+      throw DomainError(
+          "the event starting phase " + phases_[*r.phase].name + ", where " + what + " is read, did not occur",
+          "check the phases' end criteria");
+    }
+    return result.phase_starts[*r.phase].variables.*field;
+  }
+
+  /// The controls' handles, each named "the control NAME".
+  static std::vector<NamedHandle> named_handles(const SearchFormulation& formulation) {
+    std::vector<NamedHandle> handles;
+    for (const Control& c : formulation.controls)
+      handles.push_back({"the control " + c.name, c.handle});
+    return handles;
+  }
+
+ private:
   /// A path constraint's reader: its span's phases, in order, and its extremum.
   Reader path_reader(const Target& t) {
     const std::string what = "the path constraint on " + t.variable;
@@ -280,28 +330,9 @@ class TrajectoryProblem {
   }
 
   double value(const Result& result, const Reader& r, const std::string& what) const {
-    if (!result.termination.empty()) {
-      throw DomainError("the trajectory stopped early (" + result.termination + "), so " + what + " is not reached",
-                        "bring the controls back into a range where the trajectory flies to its end");
-    }
-    if (r.span) return path_extremum(result, r, what);
-    if (!r.at.event.empty()) {
-      std::size_t seen = 0;
-      for (const auto& event : result.events) {
-        if (event.source.interrupt && event.name == r.at.event && seen++ == r.at.occurrence)
-          return event.after.variables.*r.field;
-      }
-      throw DomainError("the event '" + r.at.event + "' occurred " + std::to_string(seen) + " times, so " + what +
-                            " (at its occurrence " + std::to_string(r.at.occurrence) + ") is not reached",
-                        "check the event's criterion and values, or read an occurrence that happens");
-    }
-    if (!r.phase) return result.final.variables.*r.field;
-    if (*r.phase >= result.phase_starts.size()) {
-      throw DomainError(
-          "the event starting phase " + phases_[*r.phase].name + ", where " + what + " is read, did not occur",
-          "check the phases' end criteria");
-    }
-    return result.phase_starts[*r.phase].variables.*r.field;
+    if (!r.span) return read_at(result, r.field, r, what);
+    require_flown(result, what);
+    return path_extremum(result, r, what);
   }
 
   static std::string describe(const PathSpan& over) {
@@ -327,13 +358,6 @@ class TrajectoryProblem {
     throw InputError("there is no phase named '" + name + "' (used by " + what + ")", "name one of the phases");
   }
 
-  static std::vector<NamedHandle> named_handles(const SearchFormulation& formulation) {
-    std::vector<NamedHandle> handles;
-    for (const Control& c : formulation.controls)
-      handles.push_back({"the control " + c.name, c.handle});
-    return handles;
-  }
-
   /// Control j's value of `u` in SI units.
   auto si(const Eigen::VectorXd& u) const {
     return [&](std::size_t j) { return u[static_cast<Eigen::Index>(j)] * formulation_.controls[j].unit; };
@@ -354,11 +378,13 @@ class TrajectoryProblem {
     return flight(simulator_.with_site(site(u)));
   }
 
+ protected:
   const Simulator& simulator_;
   std::vector<Phase> phases_;
   SearchFormulation formulation_;
   InputHandles<Phase> handles_;
   SimulationOptions options_;
+  SimulationOptions perturbed_options_;
   std::vector<ConstraintSpec> specs_;
   std::vector<Reader> readers_;
   std::optional<Reader> objective_reader_;

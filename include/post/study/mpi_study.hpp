@@ -72,7 +72,8 @@ inline void rethrow_lowest_failure(MPI_Comm comm, std::uint64_t failed, const st
 /// per process. `Result` must be trivially copyable (a struct or `std::array` of the outputs).
 /// Collective: every process calls it with the same study and range (checked: `InputError`
 /// otherwise); the error of the lowest run that failed is thrown on every process. `progress`,
-/// when given, counts the runs claimed by all processes as this process sees them.
+/// when given, counts the runs claimed by all processes as this process sees them, and all of
+/// them once gathered.
 template <StudyDesign Study, class Fly>
 auto run_study_mpi(MPI_Comm comm, const Study& study, std::uint64_t first, std::size_t count, const Fly& fly,
                    ProgressLine* progress = nullptr) {
@@ -137,6 +138,7 @@ auto run_study_mpi(MPI_Comm comm, const Study& study, std::uint64_t first, std::
   std::vector<Result> ordered(count);
   for (std::size_t i = 0; i < count; ++i)
     ordered[runs[i]] = gathered[i];
+  if (progress) progress->reached(count);
   return ordered;
 }
 

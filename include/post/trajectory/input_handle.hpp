@@ -5,6 +5,7 @@
 /// study's dispersed or swept inputs. `InputHandles` finds the phase each handle first acts in
 /// and writes values through them.
 
+#include <concepts>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "post/core/error.hpp"
 #include "post/core/one_of.hpp"
+#include "post/core/scalar.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/trajectory/phase.hpp"
 #include "post/vehicle/rocket_engine.hpp"
@@ -122,11 +124,34 @@ struct NamedHandle {
   ControlHandle handle;
 };
 
-/// \brief Handles onto the phases `Phase` (a `PhaseInput` in double): each one's entry phase,
-/// found once, and the phases or start with values written through them.
+/// \brief The field of `LaunchSite<S>` that `field` is of `LaunchSite<double>` (a
+/// `control::Start` handle written into a start of another scalar).
+template <Scalar S>
+S LaunchSite<S>::*start_field(double LaunchSite<>::*field) {
+  using Site = LaunchSite<S>;
+  const std::pair<double LaunchSite<>::*, S Site::*> fields[] = {
+      {&LaunchSite<>::geocentric_latitude, &Site::geocentric_latitude},
+      {&LaunchSite<>::longitude, &Site::longitude},
+      {&LaunchSite<>::altitude, &Site::altitude},
+      {&LaunchSite<>::azimuth, &Site::azimuth},
+      {&LaunchSite<>::relative_speed, &Site::relative_speed},
+      {&LaunchSite<>::relative_flight_path_angle, &Site::relative_flight_path_angle},
+      {&LaunchSite<>::relative_heading, &Site::relative_heading},
+      {&LaunchSite<>::time, &Site::time},
+      {&LaunchSite<>::greenwich_hour_angle, &Site::greenwich_hour_angle}};
+  for (const auto& [of_double, of_s] : fields)
+    if (of_double == field) return of_s;
+  throw InputError("a start handle points at a field the launch site does not have as a number",
+                   "point control::Start at a latitude, longitude, altitude, azimuth, speed, angle or time");
+}
+
+/// \brief Handles onto the phases `Phase` (a `PhaseInput` of any scalar): each one's entry
+/// phase, found once, and the phases or start with values written through them.
 template <class Phase>
 class InputHandles {
  public:
+  using S = typename Phase::scalar;
+
   /// Throws `InputError` for a handle that names a phase not in `phases` (a handle that the
   /// phase cannot take is refused when a value is written through it).
   InputHandles(const std::vector<Phase>& phases, std::vector<NamedHandle> handles) : handles_(std::move(handles)) {
@@ -154,9 +179,16 @@ class InputHandles {
 
   /// `site` with the `control::Start` handles' values `value(j)` (SI) written.
   template <class Value>
-  LaunchSite<> site(LaunchSite<> site, const Value& value) const {
-    for (std::size_t j = 0; j < handles_.size(); ++j)
-      if (const auto* start = std::get_if<control::Start>(&handles_[j].handle)) site.*(start->field) = value(j);
+  LaunchSite<S> site(LaunchSite<S> site, const Value& value) const {
+    for (std::size_t j = 0; j < handles_.size(); ++j) {
+      if (const auto* start = std::get_if<control::Start>(&handles_[j].handle)) {
+        if constexpr (std::same_as<S, double>) {
+          site.*(start->field) = value(j);
+        } else {
+          site.*(start_field<S>(start->field)) = value(j);
+        }
+      }
+    }
     return site;
   }
 
@@ -194,8 +226,8 @@ class InputHandles {
     return *found;
   }
 
-  static void set(const control::SteeringCoefficient& h, const std::string& who, double value, Phase& phase) {
-    auto& polynomial = law<SteeringPolynomial<double>>(phase, h.channel, who, "steering polynomial");
+  static void set(const control::SteeringCoefficient& h, const std::string& who, const S& value, Phase& phase) {
+    auto& polynomial = law<SteeringPolynomial<S>>(phase, h.channel, who, "steering polynomial");
     if (h.power == 0) {
       polynomial.c0 = value;
     } else if (h.power <= polynomial.coefficients.size()) {
@@ -205,17 +237,17 @@ class InputHandles {
                        "give a power from 0 to 3");
     }
   }
-  static void set(const control::SteeringTarget& h, const std::string& who, double value, Phase& phase) {
+  static void set(const control::SteeringTarget& h, const std::string& who, const S& value, Phase& phase) {
     auto& steering = channel(phase, h.channel);
-    if (auto* turn = steering ? model_if<SteeringAtRate<double>>(*steering) : nullptr) {
+    if (auto* turn = steering ? model_if<SteeringAtRate<S>>(*steering) : nullptr) {
       turn->target = value;
     } else {
-      law<SteeringToEvent<double>>(phase, h.channel, who, "piecewise-linear steering or reorientation at a rate")
-          .target = value;
+      law<SteeringToEvent<S>>(phase, h.channel, who, "piecewise-linear steering or reorientation at a rate").target =
+          value;
     }
   }
-  static void set(const control::SteeringTableValue& h, const std::string& who, double value, Phase& phase) {
-    auto& table = law<SteeringTable<double>>(phase, h.channel, who, "steering table");
+  static void set(const control::SteeringTableValue& h, const std::string& who, const S& value, Phase& phase) {
+    auto& table = law<SteeringTable<S>>(phase, h.channel, who, "steering table");
     if (h.index >= table.table.values().size()) {
       throw InputError(who + " sets value " + std::to_string(h.index) + " of a table of " +
                            std::to_string(table.table.values().size()),
@@ -223,31 +255,33 @@ class InputHandles {
     }
     table.table.set_value(h.index, value);
   }
-  static void set(const control::EndValue&, const std::string&, double value, Phase& phase) { phase.end.value = value; }
-  static void set(const control::LaunchMass&, const std::string& who, double value, Phase& phase) {
-    auto& stage = require_stage(phase, who);
-    stage.structure_mass = value - stage.propellant_mass - phase.payload_mass.value_or(0.0);
+  static void set(const control::EndValue&, const std::string&, const S& value, Phase& phase) {
+    phase.end.value = value;
   }
-  static void set(const control::StageStructure&, const std::string& who, double value, Phase& phase) {
+  static void set(const control::LaunchMass&, const std::string& who, const S& value, Phase& phase) {
+    auto& stage = require_stage(phase, who);
+    stage.structure_mass = value - stage.propellant_mass - phase.payload_mass.value_or(S(0));
+  }
+  static void set(const control::StageStructure&, const std::string& who, const S& value, Phase& phase) {
     require_stage(phase, who).structure_mass = value;
   }
-  static void set(const control::StagePropellant&, const std::string& who, double value, Phase& phase) {
+  static void set(const control::StagePropellant&, const std::string& who, const S& value, Phase& phase) {
     require_stage(phase, who).propellant_mass = value;
   }
-  static void set(const control::Start&, const std::string&, double, Phase&) {}
-  static void set(const control::JettisonMass&, const std::string&, double value, Phase& phase) {
+  static void set(const control::Start&, const std::string&, const S&, Phase&) {}
+  static void set(const control::JettisonMass&, const std::string&, const S& value, Phase& phase) {
     phase.jettison_mass = value;
   }
-  static void set(const control::Payload&, const std::string&, double value, Phase& phase) {
+  static void set(const control::Payload&, const std::string&, const S& value, Phase& phase) {
     phase.payload_mass = value;
   }
 
-  static void set(const control::Impulse& h, const std::string& who, double value, Phase& phase) {
+  static void set(const control::Impulse& h, const std::string& who, const S& value, Phase& phase) {
     if (!phase.impulse) {
       throw InputError(who + " sets an impulsive burn, but phase '" + phase.name + "' gives none",
                        "give the phase an ImpulsiveBurn (PhaseInput::impulse)");
     }
-    ImpulsiveBurn<double>& burn = *phase.impulse;
+    ImpulsiveBurn<S>& burn = *phase.impulse;
     switch (h.value) {
       case control::Impulse::Value::pitch:
         burn.pitch = value;
@@ -258,7 +292,7 @@ class InputHandles {
       case control::Impulse::Value::amount:
         break;
     }
-    for (std::optional<double>* form : {&burn.delta_v, &burn.propellant, &burn.target_speed}) {
+    for (std::optional<S>* form : {&burn.delta_v, &burn.propellant, &burn.target_speed}) {
       if (*form) {
         *form = value;
         return;
@@ -268,33 +302,33 @@ class InputHandles {
                          "', which gives no delta_v, propellant or target_speed",
                      "give the burn one of the three");
   }
-  static void set(const control::AerodynamicMultiplier& h, const std::string& who, double value, Phase& phase) {
+  static void set(const control::AerodynamicMultiplier& h, const std::string& who, const S& value, Phase& phase) {
     auto& stage = require_stage(phase, who);
     if (!stage.aerodynamics) {
       throw InputError(
           who + " sets an aerodynamic multiplier, but the stage phase '" + phase.name + "' gives has no aerodynamics",
           "point it at a phase whose stage has aerodynamic tables");
     }
-    if (auto* tables = model_if<LiftDragAerodynamics<double>>(*stage.aerodynamics)) {
+    if (auto* tables = model_if<LiftDragAerodynamics<S>>(*stage.aerodynamics)) {
       if (h.coefficient > 1 || h.term != 0) {
         throw InputError(who + " sets coefficient " + std::to_string(h.coefficient) + ", term " +
                              std::to_string(h.term) + " of lift/drag tables",
                          "give coefficient 0 (drag) or 1 (lift), term 0");
       }
       h.coefficient == 0 ? tables->set_drag_multiplier(value) : tables->set_lift_multiplier(value);
-    } else if (auto* sums = model_if<CoefficientAerodynamics<double>>(*stage.aerodynamics)) {
+    } else if (auto* sums = model_if<CoefficientAerodynamics<S>>(*stage.aerodynamics)) {
       sums->set_multiplier(h.coefficient, h.term, value);
     }
   }
 
-  static void set(const control::Engine& h, const std::string& who, double value, Phase& phase) {
+  static void set(const control::Engine& h, const std::string& who, const S& value, Phase& phase) {
     auto& engines = phase.engines ? *phase.engines : require_stage(phase, who).engines;
     if (h.engine >= engines.size()) {
       throw InputError(who + " sets engine " + std::to_string(h.engine) + " of the " + std::to_string(engines.size()) +
                            " engines phase '" + phase.name + "' gives",
                        "give an index into the phase's engines (its own, or else its stage's)");
     }
-    auto* rocket = model_if<RocketEngine<double>>(engines[h.engine]);
+    auto* rocket = model_if<RocketEngine<S>>(engines[h.engine]);
     if (!rocket || rocket->tabulated()) {
       throw InputError(who + " sets a constant of engine " + std::to_string(h.engine) + " of phase '" + phase.name +
                            "', which is not a rocket engine of constant thrust and impulse",

@@ -66,6 +66,7 @@ enum class EventKind {
 /// heat-rate model and integrator are drawn from
 template <Scalar T, class Models>
 struct PhaseInput {
+  using scalar = T;
   using Law = typename Models::template steering_law<T>;
 
   std::string name;
