@@ -71,8 +71,8 @@ TEST_CASE("a sweep runs every point of its grid, the last input fastest") {
   CHECK_THROWS_WITH_AS(sweep.draw(6), doctest::Contains("the sweep has no run 6 (it has 6)"), post::InputError);
   CHECK(post::ParameterSweep({{"a", {1.0, 2.0, 3.0}}, {"b", {10.0, 21.0}}}).fingerprint() != sweep.fingerprint());
   CHECK(post::ParameterSweep({{"a", {1.0, 2.0, 3.0}}, {"b", {10.0, 20.0}}}).fingerprint() == sweep.fingerprint());
-  CHECK_THROWS_WITH_AS(post::ParameterSweep({post::SweptInput{"a", {}}}), doctest::Contains("the swept input 'a' has no values"),
-                       post::InputError);
+  CHECK_THROWS_WITH_AS(post::ParameterSweep({post::SweptInput{"a", {}}}),
+                       doctest::Contains("the swept input 'a' has no values"), post::InputError);
   CHECK_THROWS_WITH_AS(post::ParameterSweep({{"a", {NAN}}}), doctest::Contains("not finite"), post::InputError);
   const post::DispersionStudy study(3, {{"x", post::Normal{0.0, 1.0}}});
   CHECK(post::DispersionStudy(3, {{"x", post::Normal{0.0, 1.0}}}).fingerprint() == study.fingerprint());
@@ -89,6 +89,10 @@ TEST_CASE("a handle the phases cannot take is refused with the input named") {
   const post::ParameterSweep no_engine({{"thrust", {2.0}, post::control::Engine{"burn", 1}}});
   CHECK_THROWS_WITH_AS(post::StudyTrajectory(base, burn_and_coast(1000.0, 300.0), no_engine),
                        doctest::Contains("the study input 'thrust' sets engine 1 of the 1 engines phase 'burn' gives"),
+                       post::InputError);
+  const post::ParameterSweep speeds({{"speed", {150.0}, post::control::Start{&post::LaunchSite<>::relative_speed}}});
+  const post::StudyTrajectory trajectory(base, burn_and_coast(1000.0, 300.0), speeds);
+  CHECK_THROWS_WITH_AS(trajectory.fly({150.0, 2.0}), doctest::Contains("a run of the study has 2 values for 1 inputs"),
                        post::InputError);
   CHECK_THROWS_WITH_AS(post::DispersionStudy(1, {{"v", post::Normal{}, std::nullopt, 0.0}}),
                        doctest::Contains("the dispersed input 'v' has the unit 0"), post::InputError);

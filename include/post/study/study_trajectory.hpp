@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "post/core/error.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/study/monte_carlo.hpp"
 #include "post/trajectory/input_handle.hpp"
@@ -31,7 +32,11 @@ class StudyTrajectory {
   template <StudyDesign Study>
   StudyTrajectory(const Simulator& simulator, std::vector<Phase> phases, const Study& study,
                   SimulationOptions options = {})
-      : simulator_(simulator), phases_(std::move(phases)), handles_(phases_, named_handles(study)), options_(options) {
+      : simulator_(simulator),
+        phases_(std::move(phases)),
+        inputs_(study.size()),
+        handles_(phases_, named_handles(study)),
+        options_(options) {
     const auto values = study.draw(0);
     this->phases(values);
     if (handles_.moves_start()) site(values).validate();
@@ -62,13 +67,19 @@ class StudyTrajectory {
     return handles;
   }
 
-  /// Handle j's value in SI.
+  /// Handle j's value in SI; throws `InputError` for values that are not one per input.
   auto si(const std::vector<double>& values) const {
+    if (values.size() != inputs_) {
+      throw InputError("a run of the study has " + std::to_string(values.size()) + " values for " +
+                           std::to_string(inputs_) + " inputs",
+                       "fly the values the study draws for the run, one per input in their order");
+    }
     return [&](std::size_t j) { return values[input_[j]] * unit_[j]; };
   }
 
   const Simulator& simulator_;
   std::vector<Phase> phases_;
+  std::size_t inputs_;
   std::vector<std::size_t> input_;  ///< handle j writes input input_[j]
   std::vector<double> unit_;
   InputHandles<Phase> handles_;
