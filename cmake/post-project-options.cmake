@@ -1,3 +1,4 @@
+include_guard(GLOBAL)
 # Compile options for post's own tests, examples and benchmarks (never for users of post::post).
 add_library(post_project_options INTERFACE)
 target_compile_options(post_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

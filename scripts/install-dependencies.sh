@@ -3,7 +3,8 @@
 # already installed. Run as root (or with sudo). Safe to run again. With --peers it also installs
 # the benchmarks' peers: SUNDIALS (libsundials-dev, large: it brings MPI and PETSc), the CVODE
 # peer of the integrator suite, NLopt (libnlopt-cxx-dev), the SLSQP peer of the optimizer, and
-# Open MPI, with which the studies' runs across processes are built and tested.
+# Open MPI, with which the studies' runs across processes are built and tested, and clang 14 with
+# its libFuzzer runtime, for the namelist reader's fuzzer (the fuzz preset).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,7 @@ packages=(
   libeigen3-dev           # Eigen 3.4: fixed-size linear algebra
   libboost-dev            # Boost headers: Hana
   doctest-dev             # tests
+  libcli11-dev            # the post program's command line
   libbenchmark-dev        # Google Benchmark
   gnuplot-nox             # the examples' plots
 )
@@ -18,6 +20,7 @@ if [[ "${1:-}" == "--peers" ]]; then
   packages+=(libsundials-dev)   # CVODE, a peer in benchmarks/integrators
   packages+=(libnlopt-cxx-dev)  # SLSQP, a peer in benchmarks/optimizer_ratios
   packages+=(libopenmpi-dev openmpi-bin)  # MPI: post/study/mpi_study.hpp, ascent_dispersions under mpiexec
+  packages+=(clang-14 libclang-rt-14-dev)  # libFuzzer: tests/fuzz
 fi
 
 missing=()

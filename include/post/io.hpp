@@ -1,6 +1,15 @@
 #pragma once
 /// \file
-/// \brief Everything in post/io: print blocks, profiles and summaries of runs.
+/// \brief Everything in post/io: print blocks, profiles and summaries of runs; POST's input decks
+/// (the namelist reader and writer, the deck's structure, vocabulary and carried-over data).
 
+#include "post/io/deck_history.hpp"
+#include "post/io/deck_structure.hpp"
+#include "post/io/deck_text.hpp"
+#include "post/io/deck_vocabulary.hpp"
 #include "post/io/json.hpp"
+#include "post/io/namelist.hpp"
+#include "post/io/namelist_json.hpp"
+#include "post/io/namelist_writer.hpp"
+#include "post/io/nearest_names.hpp"
 #include "post/io/print_block.hpp"
