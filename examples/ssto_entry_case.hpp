@@ -10,6 +10,7 @@
 // Everything below is read from the deck (Figure 32) unless marked "Our choice"; the example's
 // README lists those choices and the readings of the scan's damaged numbers.
 
+#include <post/core/row_wise_table.hpp>
 #include <post/optimize.hpp>
 #include <post/planet.hpp>
 #include <post/trajectory.hpp>
@@ -98,31 +99,12 @@ inline post::Stage<> hypersonic_stage() {
   return {kMass, 0.0, {}, post::LiftDragAerodynamics<>(kReferenceArea, drag, lift)};
 }
 
-/// One row of a deck table whose Mach breakpoints differ from row to row: the angle of attack
-/// (deg) and its (Mach, coefficient) pairs.
-struct MachRow {
-  double alpha_deg;
-  std::vector<double> mach;
-  std::vector<double> value;
-};
-
-/// The rows on the union of their Mach breakpoints, each row interpolated linearly along its own
-/// breakpoints: bilinear interpolation on this grid is exactly POST's, linear in Mach within each
-/// row and then linear in the angle of attack.
-inline post::Table<2> on_common_mach_grid(const std::vector<MachRow>& rows) {
-  std::vector<double> mach;
-  for (const MachRow& row : rows)
-    mach.insert(mach.end(), row.mach.begin(), row.mach.end());
-  std::sort(mach.begin(), mach.end());
-  mach.erase(std::unique(mach.begin(), mach.end()), mach.end());
-  std::vector<double> alpha, values;
-  for (const MachRow& row : rows) {
-    alpha.push_back(row.alpha_deg * kDegree);
-    const post::Table<1> along(row.mach, row.value);
-    for (const double m : mach)
-      values.push_back(along(m));
-  }
-  return post::Table<2>({alpha, mach}, values);
+/// A deck table whose Mach breakpoints differ from row to row (rows in angle of attack, deg), on
+/// the union of the breakpoints (post::row_wise_table: exactly POST's row-wise interpolation).
+inline post::Table<2> on_common_mach_grid(std::vector<post::TableRow<>> rows) {
+  for (post::TableRow<>& row : rows)
+    row.second *= kDegree;
+  return post::row_wise_table(rows);
 }
 
 /// Below Mach 5: the deck's CDT and CLT in Mach and angle of attack (15 Mach points in each of 14
@@ -132,7 +114,7 @@ inline post::Table<2> on_common_mach_grid(const std::vector<MachRow>& rows) {
 inline post::Stage<> supersonic_stage() {
   const std::vector<double> m1{0.0, 0.2, 0.6, 0.7, 0.8, 0.9, 1.1, 1.2, 1.3, 1.4, 1.6, 2.0, 5.0, 10.0, 30.0};
   const std::vector<double> m2{0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0, 1.1, 1.5, 2.0, 3.0, 4.0, 6.0, 10.0, 30.0};
-  const std::vector<MachRow> drag{
+  const std::vector<post::TableRow<>> drag{
       {-90.0, m1, {.030, .030, .030, .033, .039, .050, .105, .122, .130, .125, .112, .100, .069, .050, .028}},
       {0.0, m1, {.030, .030, .030, .033, .039, .050, .105, .122, .130, .125, .112, .100, .069, .050, .028}},
       {4.0, m1, {.042, .042, .042, .045, .050, .067, .130, .142, .145, .141, .128, .110, .070, .050, .028}},
@@ -162,7 +144,7 @@ inline post::Stage<> supersonic_stage() {
   };
   const std::vector<double> l1{0.0, 0.2, 0.9, 1.0, 1.1, 1.2, 1.6, 1.7, 2.0, 2.5, 3.0, 4.0, 6.0, 10.0, 30.0};
   const std::vector<double> l2{0.0, 0.2, 0.6, 0.8, 1.0, 1.2, 1.5, 1.8, 2.0, 2.5, 3.0, 4.0, 6.0, 10.0, 30.0};
-  const std::vector<MachRow> lift{
+  const std::vector<post::TableRow<>> lift{
       {-90.0, l1, {.065, .065, .052, .037, .020, .020, .052, .052, .046, .018, .000, -.013, -.021, -.028, -.028}},
       {0.0, l1, {.065, .065, .052, .037, .020, .020, .052, .052, .046, .018, .000, -.013, -.021, -.028, -.028}},
       {4.0,

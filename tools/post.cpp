@@ -1,5 +1,6 @@
 // The `post` program: POST's input decks from the command line, over the header library.
-//   post check DECK [--json]   read a deck; check its namelists, their sequence and their names
+//   post check DECK [--json]   read a deck, list it as its list options ask, check its
+//                              namelists, their sequence and their names
 //   post variables [PATTERN]   look up the output variables by name (--deck: the deck's inputs)
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "post/io/deck_listing.hpp"
 #include "post/io/deck_structure.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
@@ -43,6 +45,7 @@ int check(const std::string& path, bool json) {
     std::cout << post::namelist_deck_json(deck, problems) << '\n';
     return 0;
   }
+  std::cout << post::deck_listing(deck);
   std::cout << path << ": " << deck.groups.size() << " namelists in " << deck.text.card_count() << " cards, "
             << problems.size() << (problems.size() == 1 ? " problem\n" : " problems\n");
   for (std::size_t p = 0; p < problems.size(); ++p) {

@@ -10,6 +10,7 @@
 #include "post/core/frames.hpp"
 #include "post/core/quaternion.hpp"
 #include "post/core/rotation.hpp"
+#include "post/core/row_wise_table.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/table.hpp"
 #include "post/core/units.hpp"

@@ -1,10 +1,13 @@
 #pragma once
 /// \file
 /// \brief Everything in post/io: print blocks, profiles and summaries of runs; POST's input decks
-/// (the namelist reader and writer, the deck's structure, vocabulary and carried-over data).
+/// (the namelist reader and writer, the deck's structure, vocabulary, tables and carried-over
+/// data).
 
 #include "post/io/deck_history.hpp"
+#include "post/io/deck_listing.hpp"
 #include "post/io/deck_structure.hpp"
+#include "post/io/deck_table.hpp"
 #include "post/io/deck_text.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/json.hpp"

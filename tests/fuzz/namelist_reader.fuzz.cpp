@@ -1,12 +1,14 @@
-// libFuzzer target: any bytes given to the namelist reader, the deck-structure check and the names
-// check either pass or raise a DeckError that points into the deck; nothing else may escape, crash
-// or leak. A deck that reads is written back and must read again to the same namelists.
+// libFuzzer target: any bytes given to the namelist reader, the deck-structure and names checks
+// and the table reader either pass or raise a DeckError that points into the deck; nothing else
+// may escape, crash or leak. A deck that reads is written back and must read again to the same
+// namelists.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
 #include "post/io/deck_structure.hpp"
+#include "post/io/deck_table.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
 #include "post/io/namelist_writer.hpp"
@@ -20,6 +22,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!test_support::same_namelists(deck.groups, again.groups)) std::abort();
     (void)post::deck_problems(deck);
     post::check_deck_names(deck);
+    for (const post::NamelistGroup& group : deck.groups) {
+      if (group.name != "TAB") continue;
+      const post::DeckTableInput table = post::read_deck_table(group, deck.text);
+      if (table.arguments.empty()) (void)post::deck_table<0>(table, deck.text, {}, 1.0);
+      if (table.arguments.size() == 1) (void)post::deck_table<1>(table, deck.text, {1.0}, 1.0);
+      if (table.arguments.size() == 2) (void)post::deck_table<2>(table, deck.text, {1.0, 1.0}, 1.0);
+    }
   } catch (const post::DeckError& error) {
     // An error points at a card and column and says something.
     const auto& where = error.where();

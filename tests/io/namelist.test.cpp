@@ -1,4 +1,5 @@
 #include "post/io/namelist.hpp"
+#include "post/io/deck_listing.hpp"
 #include "post/io/namelist_writer.hpp"
 
 #include <doctest/doctest.h>
@@ -221,4 +222,23 @@ TEST_CASE("written namelists read back to the same values") {
   CHECK(written.find("    C(3) = 6HA/B, C, 1HX, 0H**,\n") != std::string::npos);
   for (int line = 1; line <= again.text.card_count(); ++line)
     CHECK(again.text.card(line).size() <= 80);
+}
+
+TEST_CASE("the input listing follows each namelist's list option (seed Figure 5)") {
+  const auto deck = read_namelist_deck(
+      " $SEARCH $\n"
+      "P$GENDAT EVENT = 1.,\n"
+      "C A COMMENT INSIDE\n"
+      "    DT = 5., $\n"
+      "C A COMMENT BETWEEN\n"
+      "L$TAB TABLE = 6HCDT   ,0,.3,\n"
+      " $\n",
+      "deck.inp");
+  CHECK(deck.groups[1].end.line == 4);
+  CHECK(post::deck_listing(deck) ==
+        "P$GENDAT EVENT = 1.,\n"
+        "C A COMMENT INSIDE\n"
+        "    DT = 5., $\n"
+        "     6  L$TAB TABLE = 6HCDT   ,0,.3,\n"
+        "     7   $\n");
 }

@@ -67,6 +67,7 @@ struct NamelistGroup {
   std::string name;        ///< upper case, without the `$`
   char list_option = ' ';  ///< column 1 of its opening card: ' ', 'P' or 'L'
   DeckPosition at;         ///< its `$NAME`
+  DeckPosition end;        ///< the `$` that closes it
   std::vector<NamelistAssignment> assignments;
 
   /// \brief The last assignment to `variable` (upper case), or null.
@@ -472,6 +473,7 @@ class NamelistParser {
       const NamelistToken& token = next();
       switch (token.kind) {
         case Kind::close:
+          group.end = token.at;
           return group;
         case Kind::name:
           group.assignments.push_back(assignment(token));
