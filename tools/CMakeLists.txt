@@ -13,6 +13,9 @@ if(POST_BUILD_TESTS)
     COMMAND post_program check ${PROJECT_SOURCE_DIR}/examples/decks/ssto_entry.inp --json)
   set_tests_properties(post_check_ssto_entry_json PROPERTIES
     PASS_REGULAR_EXPRESSION "\"name\": \"DEPVAL\", \"first_index\": 1, \"line\": [0-9]+, \"column\": 5, \"values\": \\[-1200\\]")
+  add_test(NAME post_check_sixdof_entry COMMAND post_program check ${PROJECT_SOURCE_DIR}/examples/decks/sixdof_entry.inp)
+  set_tests_properties(post_check_sixdof_entry PROPERTIES
+    PASS_REGULAR_EXPRESSION "3 namelists in [0-9]+ cards, 1 problem.*problem 1: 2 events: 1 10")
   # A deck in error: the message names the card and column and shows the card with a caret.
   add_test(NAME post_check_deck_in_error COMMAND post_program check ${PROJECT_SOURCE_DIR}/tests/data/decks/missing_equals.inp)
   set_tests_properties(post_check_deck_in_error PROPERTIES

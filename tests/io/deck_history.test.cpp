@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <string_view>
 
+#include "../../examples/sixdof_entry_case.hpp"
+#include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist_writer.hpp"
 #include "support/example_decks.hpp"
 #include "support/namelists.hpp"
@@ -75,4 +77,25 @@ TEST_CASE("Example 2's deck written back reads to the same namelists") {
   const post::NamelistDeck again = post::read_namelist_deck(post::write_namelist_deck(deck.groups), "written.inp");
   CHECK(test_support::same_namelists(deck.groups, again.groups));
   CHECK(post::deck_problems(again).size() == 2);
+}
+
+TEST_CASE("Example 6's deck (Figure 39) reads, checks, and starts where the C++ case starts") {
+  const post::NamelistDeck deck =
+      post::read_namelist_deck(test_support::example_deck("sixdof_entry.inp"), "sixdof_entry.inp");
+  const post::DeckHistory history(deck, post::deck_problems(deck));
+  post::check_deck_names(deck);
+  REQUIRE(history.problems().front().events.size() == 2);
+  const auto first = [&](std::string_view name, int index = 1) {
+    const post::NamelistValue* value = history.general(0, 0, name, index);
+    REQUIRE_MESSAGE(value != nullptr, name);
+    return value->number;
+  };
+  CHECK(first("TIME") == example::sixdof_entry::kStartTime);
+  CHECK(first("ALTITO") == 152488.89);
+  CHECK(first("GCLAT") == 39.500882);
+  CHECK(first("VELR") == 8734.5313);
+  CHECK(first("WGTSG") == 182986.0);
+  // IGUID(12) is given twice; the last assignment counts.
+  CHECK(first("IGUID", 12) == 3.0);
+  CHECK(history.general(0, 1, "VALUE")->number == example::sixdof_entry::kTerminalSpeedFps);
 }
