@@ -111,10 +111,10 @@ void markdown_page() {
                "## Output variables\n\n"
                "What a trajectory computes: event criteria, print blocks, targets and objectives name them, by "
                "the descriptive name or by POST's name where the library gives one.\n\n"
-               "| POST | name | English | metric |\n|---|---|---|---|\n";
+               "| POST | name | English | metric | meaning |\n|---|---|---|---|---|\n";
   for (const auto& info : post::kFlightVariableInfo<>)
     std::cout << "| " << info.alias << " | " << info.name << " | " << unit_or_blank(info.dimension, UnitSystem::english)
-              << " | " << unit_or_blank(info.dimension, UnitSystem::metric) << " |\n";
+              << " | " << unit_or_blank(info.dimension, UnitSystem::metric) << " | " << info.description << " |\n";
   std::cout << "\n## Deck variables\n\n"
                "What each namelist of a deck takes (`post check` refuses any other name). Elements: (n) is an "
                "array whose length the seed does not state. Units are the deck's, English unless the deck "
@@ -150,9 +150,10 @@ int variables(const std::string& pattern, bool metric, bool deck) {
   }
   int shown = 0;
   for (const auto& info : post::kFlightVariableInfo<>) {
-    if (!matches(info.name, info.alias, wanted)) continue;
-    std::cout << std::left << std::setw(8) << (info.alias.empty() ? "-" : info.alias) << ' ' << std::setw(34)
-              << info.name << ' ' << post::unit_symbol(info.dimension, units) << '\n';
+    if (!matches(info.name, info.alias, wanted) && !matches(info.description, "", wanted)) continue;
+    std::cout << std::left << std::setw(8) << (info.alias.empty() ? "-" : info.alias) << ' ' << std::setw(32)
+              << info.name << ' ' << std::setw(14) << unit_or_blank(info.dimension, units) << ' ' << info.description
+              << '\n';
     ++shown;
   }
   if (shown == 0) {
@@ -178,7 +179,7 @@ int main(int argc, char** argv) {
   bool metric = false, deck_names = false, markdown = false;
   CLI::App* variables_command = app.add_subcommand(
       "variables", "list the output variables (or with --deck the deck's input variables) matching PATTERN");
-  variables_command->add_option("pattern", pattern, "part of a name or, with --deck, of a description (any case)");
+  variables_command->add_option("pattern", pattern, "part of a name or of a description (any case)");
   variables_command->add_flag("--metric", metric, "give the units in metric rather than English");
   variables_command->add_flag("--deck", deck_names, "the variables a deck's namelists take, and its tables");
   variables_command->add_flag("--markdown", markdown, "print docs/variables.md: every variable and table");

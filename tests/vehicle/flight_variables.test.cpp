@@ -30,6 +30,7 @@ TEST_CASE("every reflected field of FlightVariables has its dictionary entry, in
     CHECK(post::kFlightVariableInfo<>[i].before_attitude == before_attitude);
     CHECK(post::kFlightVariableInfo<>[i].orbit == orbit);
     CHECK(post::kFlightVariableInfo<>[i].loss == loss);
+    CHECK_FALSE(post::kFlightVariableInfo<>[i].description.empty());
     ++i;
   };
   hana::for_each(kBefore, [&](auto key) { check(key, true, false); });
