@@ -52,17 +52,14 @@ struct Processes {
   bool root() const { return rank == 0; }
 };
 
-/// The columns of the runs that did not fail, and how many did.
-std::vector<post::StudyColumn> flown_columns(const Runs& runs, std::size_t& failed) {
+/// The burnout values of `runs` as columns: of every run (a failed run's are NaN), or with
+/// `flown_only` of the runs that did not fail.
+std::vector<post::StudyColumn> output_columns(const Runs& runs, bool flown_only) {
   std::vector<post::StudyColumn> columns;
   for (const char* name : Burnout::names)
     columns.push_back({name, {}});
-  failed = 0;
   for (const Burnout& b : runs) {
-    if (b.failed()) {
-      ++failed;
-      continue;
-    }
+    if (flown_only && b.failed()) continue;
     const auto values = b.values();
     for (std::size_t k = 0; k < values.size(); ++k)
       columns[k].values.push_back(values[k]);
@@ -131,14 +128,7 @@ int write_outputs(const post::DispersionStudy& study, const Runs& runs, const st
                   std::size_t failed, const std::vector<post::ConstraintFraction>& fractions,
                   const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
-  std::vector<post::StudyColumn> all;
-  for (const char* name : Burnout::names)
-    all.push_back({name, {}});
-  for (const Burnout& b : runs) {
-    const auto values = b.values();
-    for (std::size_t k = 0; k < values.size(); ++k)
-      all[k].values.push_back(values[k]);
-  }
+  const std::vector<post::StudyColumn> all = output_columns(runs, false);
   example::write_reported(folder / "runs.csv", [&](std::ostream& out) { post::write_study_csv(out, study, 0, all); });
   example::write_reported(folder / "summary.json",
                           [&](std::ostream& out) { post::write_study_summary(out, columns, failed, fractions); });
@@ -269,8 +259,9 @@ int run(int argc, char** argv, const Processes& processes) {
   }
   if (!processes.root()) return 0;
 
-  std::size_t failed = 0;
-  const auto columns = flown_columns(results, failed);
+  const auto failed = static_cast<std::size_t>(
+      std::count_if(results.begin(), results.end(), [](const Burnout& b) { return b.failed(); }));
+  const auto columns = output_columns(results, true);
   if (columns[0].values.empty()) {
     std::cerr << "ascent_dispersions: every run failed to reach burnout\n";
     return 1;
