@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "post/io/deck_listing.hpp"
+#include "post/io/deck_output_names.hpp"
 #include "post/io/deck_structure.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
@@ -46,6 +47,11 @@ int check(const std::string& path, bool json) {
     return 0;
   }
   std::cout << post::deck_listing(deck);
+  // Names as values that the library does not have: notes, not errors, until a run needs them.
+  for (const post::UnknownDeckName& unknown : post::unknown_deck_names(deck))
+    std::cout << path << ':' << unknown.at.line << ':' << unknown.at.column << ": note: " << unknown.variable
+              << " names " << unknown.name << ", which the library's dictionary does not have"
+              << (unknown.nearest.empty() ? "" : "; " + unknown.nearest) << '\n';
   std::cout << path << ": " << deck.groups.size() << " namelists in " << deck.text.card_count() << " cards, "
             << problems.size() << (problems.size() == 1 ? " problem\n" : " problems\n");
   for (std::size_t p = 0; p < problems.size(); ++p) {

@@ -6,6 +6,7 @@
 
 #include "post/io/deck_history.hpp"
 #include "post/io/deck_listing.hpp"
+#include "post/io/deck_output_names.hpp"
 #include "post/io/deck_structure.hpp"
 #include "post/io/deck_table.hpp"
 #include "post/io/deck_text.hpp"

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "post/io/deck_output_names.hpp"
 #include "post/io/deck_structure.hpp"
 #include "post/io/deck_table.hpp"
 #include "post/io/deck_vocabulary.hpp"
@@ -22,6 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!test_support::same_namelists(deck.groups, again.groups)) std::abort();
     (void)post::deck_problems(deck);
     post::check_deck_names(deck);
+    for (const post::UnknownDeckName& unknown : post::unknown_deck_names(deck))
+      if (unknown.at.line < 1 || unknown.name.empty()) std::abort();
     for (const post::NamelistGroup& group : deck.groups) {
       if (group.name != "TAB") continue;
       const post::DeckTableInput table = post::read_deck_table(group, deck.text);

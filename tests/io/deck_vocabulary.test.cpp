@@ -4,6 +4,9 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "post/io/deck_output_names.hpp"
 
 namespace {
 
@@ -62,4 +65,24 @@ TEST_CASE("a $TAB names a known table") {
   CHECK(unknown.first == 15);
   CHECK(unknown.second.find("did you mean CDT?") != std::string::npos);
   CHECK(error_of("TAB", "TABLE = 1., 2.,").second.find("TABLE starts with the name of a known table") == 0);
+}
+
+TEST_CASE("Hollerith names of variables the library does not have are listed, with the nearest ones") {
+  const post::NamelistDeck deck = post::read_namelist_deck(
+      " $SEARCH OPTVAR = 6HWEIGHT, DEPVR = 6HALTITO, 4HVELI, 6HGAMMAI,\n"
+      "    INDVR = 6HPITPC2, 5HTVC1M, 5HTABL1, 5HCRITR, 5HWGTSG, 6HPITCP2, $\n"
+      " $GENDAT EVENT = 1., CRITR = 6HALTITU, DGF(3) = 6HHEATRT, PRNT = 4HTIME, 5HXMAX1, $\n"
+      " $TAB TABLE = 6HCDT   ,2,6HMACH  ,5HTHTPL, $\n",
+      "deck.inp");
+  const std::vector<post::UnknownDeckName> unknown = post::unknown_deck_names(deck);
+  REQUIRE(unknown.size() == 4);
+  CHECK(unknown[0].name == "PITCP2");
+  CHECK(unknown[0].variable == "INDVR");
+  CHECK(unknown[1].name == "ALTITU");
+  CHECK(unknown[1].nearest == "did you mean ALTITO or altitude?");
+  CHECK(unknown[1].at.line == 3);
+  CHECK(unknown[1].at.column == 30);
+  CHECK(unknown[2].name == "XMAX1");
+  CHECK(unknown[3].name == "THTPL");
+  CHECK(unknown[3].variable == "TABLE");
 }
