@@ -82,11 +82,8 @@ inline std::vector<DeckProblemInput> deck_problems(const NamelistDeck& deck) {
       if (problem_open)
         text.fail(group.at, "$SEARCH opens a new problem before the previous one ended",
                   "end the previous problem with ENDPRB = 1 in its last event's namelists");
-      if (!problems.empty() && problems.front().events.size() < 2)
-        text.fail(group.at, "the first problem has fewer than two events",
-                  "a trajectory needs a beginning event and an end event, each a $GENDAT with EVENT =");
+      // A problem is open from its first event to ENDPRB; its $SEARCH alone leaves it closed.
       problems.push_back({k, {}});
-      problem_open = !problems.back().events.empty();
     } else if (name == "GENDAT") {
       if (phase_open)
         text.fail(group.at, "$GENDAT starts a new event before the last one's input ended",

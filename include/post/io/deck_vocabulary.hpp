@@ -343,7 +343,8 @@ inline std::vector<std::string> names_of(std::string_view namelist) {
   return names;
 }
 
-/// \brief The numeric multipliers and mnemonic multipliers of $TBLMLT.
+/// \brief The entry of the $TBLMLT multiplier `name`: a known table's name with its T made M (a
+/// number), or a mnemonic multiplier (a name); an empty entry for any other name.
 inline DeckVariable multiplier_variable(std::string_view name) {
   for (const std::string_view mnemonic : kMnemonicMultipliers)
     if (mnemonic == name)
