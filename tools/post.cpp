@@ -1,6 +1,6 @@
 // The `post` program: POST's input decks from the command line, over the header library.
 //   post check DECK [--json]   read a deck, list it as its list options ask, check its
-//                              namelists, their sequence and their names
+//                              namelists, their sequence, their names and their tables
 //   post variables [PATTERN]   look up the output variables by name (--deck: the deck's inputs)
 #include <CLI/CLI.hpp>
 
@@ -13,9 +13,11 @@
 #include <string>
 #include <string_view>
 
+#include "post/io/deck_history.hpp"
 #include "post/io/deck_listing.hpp"
 #include "post/io/deck_output_names.hpp"
 #include "post/io/deck_structure.hpp"
+#include "post/io/deck_table.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
 #include "post/io/namelist_json.hpp"
@@ -40,8 +42,10 @@ std::string read_file(const std::string& path) {
 
 int check(const std::string& path, bool json) {
   const post::NamelistDeck deck = post::read_namelist_deck(read_file(path), path);
-  const std::vector<post::DeckProblemInput> problems = post::deck_problems(deck);
+  const post::DeckHistory history(deck, post::deck_problems(deck));
+  const std::vector<post::DeckProblemInput>& problems = history.problems();
   post::check_deck_names(deck);
+  post::check_deck_tables(deck);
   if (json) {
     std::cout << post::namelist_deck_json(deck, problems) << '\n';
     return 0;
@@ -57,7 +61,8 @@ int check(const std::string& path, bool json) {
   for (std::size_t p = 0; p < problems.size(); ++p) {
     std::cout << "  problem " << p + 1 << ": ";
     if (problems[p].events.empty()) {
-      std::cout << "its $SEARCH only (the events of problem " << p << " carried over)\n";
+      const auto flown = static_cast<std::size_t>(&history.flown(p) - problems.data());
+      std::cout << "its $SEARCH only (the events of problem " << flown + 1 << " carried over)\n";
       continue;
     }
     std::cout << problems[p].events.size() << " events:";

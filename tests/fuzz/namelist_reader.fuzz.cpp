@@ -25,13 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     post::check_deck_names(deck);
     for (const post::UnknownDeckName& unknown : post::unknown_deck_names(deck))
       if (unknown.at.line < 1 || unknown.name.empty()) std::abort();
-    for (const post::NamelistGroup& group : deck.groups) {
-      if (group.name != "TAB") continue;
-      const post::DeckTableInput table = post::read_deck_table(group, deck.text);
-      if (table.arguments.empty()) (void)post::deck_table<0>(table, deck.text, {}, 1.0);
-      if (table.arguments.size() == 1) (void)post::deck_table<1>(table, deck.text, {1.0}, 1.0);
-      if (table.arguments.size() == 2) (void)post::deck_table<2>(table, deck.text, {1.0, 1.0}, 1.0);
-    }
+    post::check_deck_tables(deck);
   } catch (const post::DeckError& error) {
     // An error points at a card and column and says something.
     const auto& where = error.where();

@@ -1,5 +1,5 @@
 // Every deck in tests/data/decks (decks in error, and each input the fuzzer found to break the
-// reader once) goes through the reader, the writer's round trip and both checks: it reads, or it
+// reader once) goes through the reader, the writer's round trip and the checks: it reads, or it
 // raises a DeckError that points at a card of the deck.
 #include <doctest/doctest.h>
 
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "post/io/deck_structure.hpp"
+#include "post/io/deck_table.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
 #include "post/io/namelist_writer.hpp"
@@ -29,6 +30,7 @@ TEST_CASE("the decks of tests/data/decks read or raise a DeckError that points i
       CHECK(test_support::same_namelists(deck.groups, again.groups));
       (void)post::deck_problems(deck);
       post::check_deck_names(deck);
+      post::check_deck_tables(deck);
     } catch (const post::DeckError& error) {
       CHECK(error.where().source == name);
       CHECK(error.where().line >= 1);

@@ -92,3 +92,18 @@ TEST_CASE("a table that does not fit the layout is refused at the element in err
   CHECK_THROWS_AS(post::deck_table<1>(mono, deck.text, {1.0}, 1.0), post::DeckError);
   CHECK_THROWS_AS(post::deck_table<2>(mono, deck.text, {1.0, 1.0}, 1.0), post::DeckError);
 }
+
+TEST_CASE("check_deck_tables passes Example 2's deck and stops at a table in error") {
+  post::check_deck_tables(post::read_namelist_deck(test_support::example_deck("ssto_entry.inp"), "ssto.inp"));
+  const post::NamelistDeck deck = post::read_namelist_deck(
+      " $SEARCH $\n $GENDAT EVENT = 1., $\n $TBLMLT $\n"
+      " $TAB TABLE = 6HCDT   ,1,6HMACH  ,2,1,1,1, 2.,1., 1.,2., ENDPHS = 1, $\n",
+      "deck.inp");
+  try {
+    post::check_deck_tables(deck);
+    FAIL("breakpoints 2, 1 were accepted");
+  } catch (const post::DeckError& error) {
+    CHECK(error.where().line == 4);
+    CHECK(std::string(error.problem()).find("table CDT") != std::string::npos);
+  }
+}

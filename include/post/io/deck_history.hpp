@@ -24,6 +24,7 @@ class DeckHistory {
   /// \param deck a read deck; it must outlive the history
   DeckHistory(const NamelistDeck& deck, std::vector<DeckProblemInput> problems)
       : deck_(deck), problems_(std::move(problems)) {}
+  DeckHistory(NamelistDeck&&, std::vector<DeckProblemInput>) = delete;  // it would dangle
 
   const NamelistDeck& deck() const { return deck_; }
   const std::vector<DeckProblemInput>& problems() const { return problems_; }

@@ -190,7 +190,21 @@ requires(N <= 2) Table<N> deck_table(const DeckTableInput& input, const DeckText
       }
     }
   } catch (const InputError& error) {
-    text.fail(input.at, error.problem(), error.fix());
+    text.fail(input.at, "table " + input.name + ": " + error.problem(), error.fix());
+  }
+}
+
+/// \brief Reads every $TAB of `deck` and makes it a post::Table in the deck's units, so that a
+/// layout that does not add up, an option the library does not read or breakpoints that do not
+/// increase are found before any run.
+/// \throws DeckError at the first table in error
+inline void check_deck_tables(const NamelistDeck& deck) {
+  for (const NamelistGroup& group : deck.groups) {
+    if (group.name != "TAB") continue;
+    const DeckTableInput table = read_deck_table(group, deck.text);
+    if (table.arguments.empty()) (void)deck_table<0>(table, deck.text, {}, 1.0);
+    if (table.arguments.size() == 1) (void)deck_table<1>(table, deck.text, {1.0}, 1.0);
+    if (table.arguments.size() == 2) (void)deck_table<2>(table, deck.text, {1.0, 1.0}, 1.0);
   }
 }
 
