@@ -1,11 +1,24 @@
 # The `post` program: decks from the command line (CLI11 parses its arguments; the library itself
 # does not depend on CLI11).
 find_package(CLI11 2.1 CONFIG REQUIRED)
-add_executable(post_program post.cpp)
+add_executable(post_program post.cpp run_spherical.cpp run_oblate.cpp)
 set_target_properties(post_program PROPERTIES OUTPUT_NAME post)
 target_link_libraries(post_program PRIVATE post::post CLI11::CLI11 post_project_options)
 
 if(POST_BUILD_TESTS)
+  # Figure 29's deck flown: Example 1's optimum, as the C++ example reaches it (tests/io/deck_run).
+  add_test(NAME post_run_sample_ascent COMMAND post_program run ${PROJECT_SOURCE_DIR}/examples/decks/sample_ascent.inp
+    --profile ${CMAKE_CURRENT_BINARY_DIR}/sample_ascent_profile.csv)
+  set_tests_properties(post_run_sample_ascent PROPERTIES
+    PASS_REGULAR_EXPRESSION "status: converged.*objective: WEIGHT at 12 = 310510\\.4.*ev 9 \\+.*wrote")
+  add_test(NAME post_run_sample_ascent_json
+    COMMAND post_program run ${PROJECT_SOURCE_DIR}/examples/decks/sample_ascent.inp --json --metric --threads 2)
+  set_tests_properties(post_run_sample_ascent_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"objective\": {\"name\": \"WEIGHT\", \"event\": \"12\", \"value\": 1381219[0-9.]+}")
+  # Figure 32's deck asks for what a run does not read yet: the first such input is named.
+  add_test(NAME post_run_ssto_entry_refused COMMAND post_program run ${PROJECT_SOURCE_DIR}/examples/decks/ssto_entry.inp)
+  set_tests_properties(post_run_ssto_entry_refused PROPERTIES
+    PASS_REGULAR_EXPRESSION "ssto_entry.inp:19:14: NPC\\(1\\) is not read by post run yet")
   add_test(NAME post_check_ssto_entry COMMAND post_program check ${PROJECT_SOURCE_DIR}/examples/decks/ssto_entry.inp)
   set_tests_properties(post_check_ssto_entry PROPERTIES
     PASS_REGULAR_EXPRESSION "37 namelists in [0-9]+ cards, 2 problems.*problem 1: 16 events: 1 \\(3 tables\\) 10 ")

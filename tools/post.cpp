@@ -1,4 +1,6 @@
 // The `post` program: POST's input decks from the command line, over the header library.
+//   post run DECK [--json] [--metric] [--profile FILE.csv] [--threads N]
+//                              fly each problem of a deck with its search
 //   post check DECK [--json]   read a deck, list it as its list options ask, check its
 //                              namelists, their sequence, their names and their tables
 //   post variables [PATTERN]   look up the output variables by name (--deck: the deck's inputs)
@@ -19,9 +21,11 @@
 #include "post/io/deck_structure.hpp"
 #include "post/io/deck_table.hpp"
 #include "post/io/deck_vocabulary.hpp"
+#include "post/io/json.hpp"
 #include "post/io/namelist.hpp"
 #include "post/io/namelist_json.hpp"
 #include "post/vehicle/flight_variables.hpp"
+#include "run_settings.hpp"
 
 namespace {
 
@@ -73,6 +77,21 @@ int check(const std::string& path, bool json) {
     }
     std::cout << '\n';
   }
+  return 0;
+}
+
+int run(const std::string& path, const post_program::RunSettings& settings) {
+  const post::NamelistDeck deck = post::read_namelist_deck(read_file(path), path);
+  const post::DeckHistory history(deck, post::deck_problems(deck));
+  post::check_deck_names(deck);
+  post::check_deck_tables(deck);
+  if (!settings.json) std::cout << post::deck_listing(deck);
+  std::string json = "{\"deck\": " + post::json_string(path) + ", \"problems\": [";
+  for (std::size_t p = 0; p < history.problems().size(); ++p) {
+    const post::DeckRun problem = post::deck_run(history, p);
+    json += (p ? ",\n  " : "\n  ") + post_program::run_deck_problem(problem, p, settings).json;
+  }
+  if (settings.json) std::cout << json << "]}\n";
   return 0;
 }
 
@@ -182,6 +201,15 @@ int main(int argc, char** argv) {
 
   std::string deck;
   bool json = false;
+  post_program::RunSettings run_settings;
+  bool run_metric = false;
+  CLI::App* run_command = app.add_subcommand("run", "fly each problem of a deck with its search");
+  run_command->add_option("deck", deck, "the input deck")->required();
+  run_command->add_flag("--json", run_settings.json, "print the results as one JSON object (progress on stderr)");
+  run_command->add_flag("--metric", run_metric, "print in metric rather than the deck's English units");
+  run_command->add_option("--profile", run_settings.profile, "write the final trajectory's print variables as CSV");
+  run_command->add_option("--threads", run_settings.threads, "threads for the perturbed trajectories")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}));
   CLI::App* check_command = app.add_subcommand("check", "read a deck and check its namelists and their sequence");
   check_command->add_option("deck", deck, "the input deck")->required();
   check_command->add_flag("--json", json, "print the read deck as one JSON object");
@@ -197,6 +225,10 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*run_command) {
+      if (run_metric) run_settings.units = post::UnitSystem::metric;
+      return run(deck, run_settings);
+    }
     if (*check_command) return check(deck, json);
     if (markdown) {
       markdown_page();

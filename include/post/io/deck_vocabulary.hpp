@@ -114,6 +114,15 @@ inline constexpr std::array kDeckVariables{
                  "each dependent variable's tolerance, in its own unit"},
     DeckVariable{"IDEPVR", "SEARCH", DeckValueType::integer, 25, Dimension::dimensionless,
                  "each constraint's type: 0 equality, 1 upper bound, -1 lower bound"},
+    DeckVariable{"WU", "SEARCH", DeckValueType::real, 25, Dimension::dimensionless,
+                 "each control's weight when MODEW = 0 (Figure 34: \"IF MODEW = 0, USE INPUT WU AS "
+                 "WEIGHTING\"): the search moves WU times the control"},
+    DeckVariable{"OPTTOL", "SEARCH", DeckValueType::real, 1, Dimension::dimensionless,
+                 "this library's, not POST's: converged when two iteration pairs change OPTVAR by less "
+                 "than this, in its unit (with UTOL)"},
+    DeckVariable{"UTOL", "SEARCH", DeckValueType::real, 1, Dimension::dimensionless,
+                 "this library's, not POST's: converged when two iteration pairs change the weighted "
+                 "controls by less than this (with OPTTOL)"},
     DeckVariable{"LISTIN", "SEARCH", DeckValueType::integer, 1, Dimension::dimensionless,
                  "list the input namelists and tables (Figure 34)"},
     DeckVariable{"IDEB", "SEARCH", DeckValueType::integer, 1, Dimension::dimensionless,
@@ -165,6 +174,9 @@ inline constexpr std::array kDeckVariables{
     DeckVariable{"SPECI", "GENDAT", DeckValueType::real, 0, Dimension::dimensionless, "special-variable inputs"},
 
     // $GENDAT: integration and time channels.
+    DeckVariable{"ASMAX", "GENDAT", DeckValueType::real, 1, Dimension::dimensionless,
+                 "the sensed-acceleration limit with NPC(7) = 1, in g (9.80665 m/s^2): POST's name, "
+                 "which the seed does not print"},
     DeckVariable{"DT", "GENDAT", DeckValueType::real, 1, Dimension::time,
                  "the integration step (NPC(2) picks the method)"},
     DeckVariable{"TIME", "GENDAT", DeckValueType::real, 1, Dimension::time, "the initial time"},
@@ -178,8 +190,8 @@ inline constexpr std::array kDeckVariables{
     DeckVariable{"RP", "GENDAT", DeckValueType::real, 1, Dimension::length, "the planet's polar radius"},
     DeckVariable{"MU", "GENDAT", DeckValueType::real, 1, Dimension::gravitational_parameter,
                  "the planet's gravitational parameter"},
-    DeckVariable{"OMEGA", "GENDAT", DeckValueType::real, 1, Dimension::angular_rate,
-                 "the planet's rotation rate (rad/s in the decks)"},
+    DeckVariable{"OMEGA", "GENDAT", DeckValueType::real, 1, Dimension::dimensionless,
+                 "the planet's rotation rate, rad/s (Figure 32 gives 7.292115E-5)"},
     DeckVariable{"J2", "GENDAT", DeckValueType::real, 1, Dimension::dimensionless, "the second zonal harmonic"},
     DeckVariable{"J3", "GENDAT", DeckValueType::real, 1, Dimension::dimensionless, "the third zonal harmonic"},
     DeckVariable{"J4", "GENDAT", DeckValueType::real, 1, Dimension::dimensionless, "the fourth zonal harmonic"},

@@ -1,0 +1,156 @@
+#pragma once
+// `post run` over one simulator type: a problem of a deck flown with its search, printed as POST
+// prints a run (iteration summaries as they happen, the optimum, the print block) or as one JSON
+// object. Each simulator type is compiled in a file of its own (run_*.cpp).
+
+#include <cstddef>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include "post/io/deck_run.hpp"
+#include "post/io/json.hpp"
+#include "post/io/print_block.hpp"
+#include "post/optimize/projected_gradient.hpp"
+#include "post/optimize/trajectory_problem.hpp"
+#include "run_settings.hpp"
+
+namespace post_program {
+
+namespace detail {
+
+inline std::string number(double x) {
+  return post::json_number(x);
+}
+
+/// The value of an output `quantity` in the run's units.
+inline double in_units(double si, post::Dimension dimension, const RunSettings& settings) {
+  return post::from_si(si, dimension, settings.units);
+}
+
+/// Prints one iteration as POST's iteration summary does (Table 13's columns).
+inline void print_iteration(std::ostream& out, const post::IterationRecord& r, const std::string& objective) {
+  if (r.iteration == 0) {
+    char header[160];
+    std::snprintf(header, sizeof header, "%4s %-12s %16s %12s %10s %9s %5s\n", "iter", "step", objective.c_str(), "P2",
+                  "CTHA, deg", "|du|", "runs");
+    out << header;
+  }
+  char line[160];
+  const std::string ctha = r.ctha_deg ? number(*r.ctha_deg).substr(0, 9) : "---";
+  std::snprintf(line, sizeof line, "%4zu %-12s %16.8g %12.4g %10s %9.2e %5zu\n", r.iteration, post::to_string(r.kind),
+                r.objective, r.p2, ctha.c_str(), r.step, r.runs);
+  out << line << std::flush;
+}
+
+}  // namespace detail
+
+/// `post run` of problem `problem` (0-based), `run`, flown by `simulator`: the iteration summary
+/// as it goes, the optimum and the print block on standard output (with `settings.json` the
+/// progress on standard error and the result as the returned JSON object).
+template <class Simulator>
+RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simulator& simulator,
+                       const RunSettings& settings) {
+  using detail::number;
+  std::ostream& report = settings.json ? std::cerr : std::cout;  // progress goes beside the JSON
+  const post::DeckTrajectory& trajectory = run.trajectory;
+  const post::DeckSearch& search = run.search;
+  report << "problem " << problem + 1 << (trajectory.title.empty() ? "" : ": " + trajectory.title) << '\n'
+         << "  " << trajectory.phases.size() << " phases, "
+         << (search.mode == post::DeckSearchMode::nominal
+                 ? std::string("the nominal trajectory")
+                 : "the accelerated projected gradient over " + std::to_string(search.formulation.controls.size()) +
+                       " controls and " + std::to_string(search.formulation.targets.size()) + " constraints")
+         << '\n';
+
+  std::ostringstream json;
+  json << "{\"problem\": " << problem + 1 << ", \"title\": " << post::json_string(trajectory.title);
+  post::SimulationResult<> flown;
+  if (search.mode == post::DeckSearchMode::nominal) {
+    flown = simulator.run(trajectory.phases, trajectory.options);
+  } else {
+    const post::TrajectoryProblem<Simulator> model(simulator, trajectory.phases, search.formulation,
+                                                   trajectory.options);
+    post::SearchOptions options = search.options;
+    options.threads = settings.threads;
+    const double objective_unit =
+        search.objective ? post::to_si(1.0, search.objective->dimension, settings.units) : 1.0;
+    const std::string objective_label =
+        search.objective ? search.objective->name + ", " +
+                               std::string(post::unit_symbol(search.objective->dimension, settings.units))
+                         : "objective";
+    const post::SearchResult result = post::projected_gradient(model, options, [&](post::IterationRecord record) {
+      record.objective /= objective_unit;
+      detail::print_iteration(report, record, objective_label);
+    });
+    report << "status: " << post::to_string(result.status)
+           << (result.message.empty() ? "" : " (" + result.message + ")") << ", " << result.iterations.size() - 1
+           << " iterations, " << result.trajectory_runs << " trajectories\n";
+    json << ", \"status\": \"" << post::to_string(result.status)
+         << "\", \"iterations\": " << result.iterations.size() - 1
+         << ", \"trajectory_runs\": " << result.trajectory_runs << ", \"p2\": " << number(result.p2)
+         << ", \"ctha_deg\": " << (result.ctha_deg ? number(*result.ctha_deg) : "null");
+    report << "controls:\n";
+    json << ", \"controls\": [";
+    for (std::size_t j = 0; j < model.control_count(); ++j) {
+      const double value = result.controls[static_cast<Eigen::Index>(j)];
+      report << "  " << model.control_name(j) << " = " << number(value) << '\n';
+      json << (j ? ", " : "") << "{\"name\": " << post::json_string(model.control_name(j))
+           << ", \"value\": " << number(value) << '}';
+    }
+    json << "], \"constraints\": [";
+    report << "constraints:\n";
+    for (std::size_t i = 0; i < search.targets.size(); ++i) {
+      const post::DeckQuantity& quantity = search.targets[i];
+      const post::Target& target = search.formulation.targets[i];
+      const double value =
+          detail::in_units(result.evaluation.dependent[static_cast<Eigen::Index>(i)], quantity.dimension, settings);
+      const double desired = detail::in_units(target.value, quantity.dimension, settings);
+      const double tolerance = detail::in_units(target.tolerance, quantity.dimension, settings) -
+                               detail::in_units(0.0, quantity.dimension, settings);
+      report << "  " << quantity.name << " at " << quantity.event << " = " << number(value) << " (" << number(desired)
+             << " +- " << number(tolerance) << ' ' << post::unit_symbol(quantity.dimension, settings.units) << ")\n";
+      json << (i ? ", " : "") << "{\"name\": " << post::json_string(quantity.name)
+           << ", \"event\": " << post::json_string(quantity.event) << ", \"value\": " << number(value)
+           << ", \"desired\": " << number(desired) << ", \"tolerance\": " << number(tolerance) << '}';
+    }
+    json << ']';
+    if (search.objective) {
+      const double value = result.evaluation.objective / objective_unit;
+      report << "objective: " << search.objective->name << " at " << search.objective->event << " = " << number(value)
+             << ' ' << post::unit_symbol(search.objective->dimension, settings.units) << '\n';
+      json << ", \"objective\": {\"name\": " << post::json_string(search.objective->name)
+           << ", \"event\": " << post::json_string(search.objective->event) << ", \"value\": " << number(value) << '}';
+    }
+    flown = model.evaluate(result.controls).result;
+  }
+
+  post::PrintBlock block = trajectory.print;
+  block.units = settings.units;
+  if (!block.variables.empty()) {
+    if (!settings.json) post::write_print_block(std::cout, flown, block);
+    const auto& last = flown.samples.back().variables;
+    json << ", \"final\": {";
+    for (std::size_t k = 0; k < block.variables.size(); ++k) {
+      const auto& info = post::find_flight_variable<double>(block.variables[k]);
+      json << (k ? ", " : "") << post::json_string(block.variables[k]) << ": "
+           << number(post::from_si(last.*info.field, info.dimension, settings.units));
+    }
+    json << '}';
+  }
+  if (!settings.profile.empty()) {
+    std::ofstream csv(settings.profile);
+    if (!csv) throw post::InputError("cannot write the profile " + settings.profile, "give a writable path");
+    post::PrintBlock profile = block;
+    if (profile.variables.empty()) profile.variables = {"time", "altitude", "inertial_speed", "weight"};
+    post::write_profile(csv, flown, profile);
+    report << "wrote " << settings.profile << '\n';
+  }
+  json << '}';
+  return {json.str()};
+}
+
+}  // namespace post_program
