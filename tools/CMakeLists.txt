@@ -8,9 +8,9 @@ target_link_libraries(post_program PRIVATE post::post CLI11::CLI11 post_project_
 if(POST_BUILD_TESTS)
   # Figure 29's deck flown: Example 1's optimum, as the C++ example reaches it (tests/io/deck_run).
   add_test(NAME post_run_sample_ascent COMMAND post_program run ${PROJECT_SOURCE_DIR}/examples/decks/sample_ascent.inp
-    --profile ${CMAKE_CURRENT_BINARY_DIR}/sample_ascent_profile.csv)
+    --profile ${CMAKE_CURRENT_BINARY_DIR}/sample_ascent_profile.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/sample_ascent.png)
   set_tests_properties(post_run_sample_ascent PROPERTIES
-    PASS_REGULAR_EXPRESSION "status: converged.*objective: WEIGHT at 12 = 310510\\.4.*ev 9 \\+.*wrote")
+    PASS_REGULAR_EXPRESSION "status: converged.*objective: WEIGHT at 12 = 310510\\.4.*ev 9 \\+.*wrote .*sample_ascent_profile.csv\nwrote .*sample_ascent.png")
   add_test(NAME post_run_sample_ascent_json
     COMMAND post_program run ${PROJECT_SOURCE_DIR}/examples/decks/sample_ascent.inp --json --metric --threads 2)
   set_tests_properties(post_run_sample_ascent_json PROPERTIES

@@ -10,12 +10,14 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "post/io/deck_run.hpp"
 #include "post/io/json.hpp"
 #include "post/io/print_block.hpp"
 #include "post/optimize/projected_gradient.hpp"
 #include "post/optimize/trajectory_problem.hpp"
+#include "profile_plot.hpp"
 #include "run_settings.hpp"
 
 namespace post_program {
@@ -29,6 +31,16 @@ inline std::string number(double x) {
 /// The value of an output `quantity` in the run's units.
 inline double in_units(double si, post::Dimension dimension, const RunSettings& settings) {
   return post::from_si(si, dimension, settings.units);
+}
+
+/// The output file `path` of problem `problem`: the path itself for the first problem, with
+/// `_2`, `_3`, ... before its extension for the others.
+inline std::string for_problem(const std::string& path, std::size_t problem) {
+  if (path.empty() || problem == 0) return path;
+  const std::size_t slash = path.find_last_of('/');
+  std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) dot = path.size();
+  return path.substr(0, dot) + '_' + std::to_string(problem + 1) + path.substr(dot);
 }
 
 /// Prints one iteration as POST's iteration summary does (Table 13's columns).
@@ -141,13 +153,31 @@ RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simu
     }
     json << '}';
   }
-  if (!settings.profile.empty()) {
-    std::ofstream csv(settings.profile);
-    if (!csv) throw post::InputError("cannot write the profile " + settings.profile, "give a writable path");
+  const std::string png_path = detail::for_problem(settings.plot, problem);
+  const std::string csv_path = detail::for_problem(
+      !settings.profile.empty() || settings.plot.empty() ? settings.profile : settings.plot + ".csv", problem);
+  if (!csv_path.empty()) {
     post::PrintBlock profile = block;
     if (profile.variables.empty()) profile.variables = {"time", "altitude", "inertial_speed", "weight"};
-    post::write_profile(csv, flown, profile);
-    report << "wrote " << settings.profile << '\n';
+    if (profile.variables.front() != "time" && profile.variables.front() != "TIME")
+      profile.variables.insert(profile.variables.begin(), "time");
+    {
+      std::ofstream csv(csv_path);
+      if (!csv) throw post::InputError("cannot write the profile " + csv_path, "give a writable path");
+      post::write_profile(csv, flown, profile);
+    }
+    report << "wrote " << csv_path << '\n';
+    if (!png_path.empty()) {
+      std::vector<std::string> columns;
+      for (const std::string& name : profile.variables) {
+        const auto& info = post::find_flight_variable<double>(name);
+        columns.push_back(std::string(info.name) + ", " +
+                          std::string(post::unit_symbol(info.dimension, settings.units)));
+      }
+      plot_profile(csv_path, columns, png_path,
+                   trajectory.title.empty() ? "problem " + std::to_string(problem + 1) : trajectory.title);
+      report << "wrote " << png_path << '\n';
+    }
   }
   json << '}';
   return {json.str()};

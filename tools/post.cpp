@@ -1,5 +1,5 @@
 // The `post` program: POST's input decks from the command line, over the header library.
-//   post run DECK [--json] [--metric] [--profile FILE.csv] [--threads N]
+//   post run DECK [--json] [--metric] [--profile FILE.csv] [--plot FILE.png] [--threads N]
 //                              fly each problem of a deck with its search
 //   post check DECK [--json]   read a deck, list it as its list options ask, check its
 //                              namelists, their sequence, their names and their tables
@@ -208,6 +208,8 @@ int main(int argc, char** argv) {
   run_command->add_flag("--json", run_settings.json, "print the results as one JSON object (progress on stderr)");
   run_command->add_flag("--metric", run_metric, "print in metric rather than the deck's English units");
   run_command->add_option("--profile", run_settings.profile, "write the final trajectory's print variables as CSV");
+  run_command->add_option("--plot", run_settings.plot,
+                          "draw the final trajectory's print variables against time into this PNG (gnuplot)");
   run_command->add_option("--threads", run_settings.threads, "threads for the perturbed trajectories")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}));
   CLI::App* check_command = app.add_subcommand("check", "read a deck and check its namelists and their sequence");

@@ -14,7 +14,10 @@ namespace post_program {
 struct RunSettings {
   bool json = false;
   post::UnitSystem units = post::UnitSystem::english;
-  std::string profile;  ///< a CSV of the final trajectory, or empty
+  /// A CSV of the final trajectory, or empty; a PNG of it (and, without `profile`, its CSV
+  /// beside it as FILE.png.csv), or empty. Problems after the first write FILE_2.csv, ...
+  std::string profile;
+  std::string plot;
   std::size_t threads = 1;
 };
 
