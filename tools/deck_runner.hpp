@@ -71,7 +71,7 @@ RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simu
   const post::DeckTrajectory& trajectory = run.trajectory;
   const post::DeckSearch& search = run.search;
   report << "problem " << problem + 1 << (trajectory.title.empty() ? "" : ": " + trajectory.title) << '\n'
-         << "  " << trajectory.phases.size() << " phases, "
+         << "  " << trajectory.phases.size() << (trajectory.phases.size() == 1 ? " phase, " : " phases, ")
          << (search.mode == post::DeckSearchMode::nominal
                  ? std::string("the nominal trajectory")
                  : "the accelerated projected gradient over " + std::to_string(search.formulation.controls.size()) +
@@ -142,6 +142,7 @@ RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simu
 
   post::PrintBlock block = trajectory.print;
   block.units = settings.units;
+  if (!settings.json) post::write_phase_summary(std::cout, flown, settings.units);
   if (!block.variables.empty()) {
     if (!settings.json) post::write_print_block(std::cout, flown, block);
     const auto& last = flown.samples.back().variables;

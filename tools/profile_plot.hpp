@@ -21,9 +21,9 @@ inline void plot_profile(const std::string& csv, const std::vector<std::string>&
   const std::size_t panels = columns.size() > 1 ? columns.size() - 1 : 1;
   const std::size_t rows = (panels + 1) / 2;
   std::string script = "set terminal pngcairo size 1400," + std::to_string(330 * rows + 60) +
-                       " font ',10' noenhanced\nset output '" + png + "'\nset datafile separator ','\nset grid\nset key off\n" +
-                       "set multiplot layout " + std::to_string(rows) + ",2 title '" + title + "'\n" + "set xlabel '" +
-                       columns.front() + "'\n";
+                       " font ',10' noenhanced\nset output '" + png +
+                       "'\nset datafile separator ','\nset grid\nset key off\n" + "set multiplot layout " +
+                       std::to_string(rows) + ",2 title '" + title + "'\n" + "set xlabel '" + columns.front() + "'\n";
   for (std::size_t k = 1; k < columns.size(); ++k)
     script += "set ylabel '" + columns[k] + "'\nplot '" + csv + "' every ::1 using 1:" + std::to_string(k + 1) +
               " with lines lw 2\n";

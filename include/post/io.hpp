@@ -14,6 +14,7 @@
 #include "post/io/deck_table.hpp"
 #include "post/io/deck_text.hpp"
 #include "post/io/deck_trajectory.hpp"
+#include "post/io/deck_writer.hpp"
 #include "post/io/deck_vocabulary.hpp"
 #include "post/io/json.hpp"
 #include "post/io/namelist.hpp"
