@@ -139,7 +139,7 @@ TEST_CASE("a coast ends at apoapsis (TA = 180 deg) at Kepler's time to apoapsis"
   // 5 % above circular speed, climbing 1 deg: an ellipse past its periapsis.
   const auto sim = orbiting({0.4, 1.0, 3.0e5, 0.0, 1.05 * circular_speed(3.0e5), kPi / 180, 1.1});
   const auto result = sim.run(
-      {{.name = "coast", .stage = satellite(), .integrator = post::LaplaceIntegration{300.0}, .end = {"TA", kPi}}});
+      {{.name = "coast", .stage = satellite(), .integrator = post::LaplaceIntegration{300.0}, .end = {"TRUAN", kPi}}});
   const auto& start = result.samples.front().variables;
   const auto& end = result.final.variables;
   CHECK(std::abs(end.true_anomaly - kPi) < 1e-8);
@@ -241,7 +241,7 @@ TEST_CASE("the periapsis longitude is the turning Earth's longitude under the ne
   options.orbit_variables = true;
   options.event_tolerance = 1e-10;
   const auto result = sim.run(
-      {{.name = "coast", .stage = satellite(), .integrator = post::LaplaceIntegration{300.0}, .end = {"TA", 0.0}}},
+      {{.name = "coast", .stage = satellite(), .integrator = post::LaplaceIntegration{300.0}, .end = {"TRUAN", 0.0}}},
       options);
   const auto& start = result.samples.front().variables;
   const auto& at = result.final.variables;

@@ -90,7 +90,7 @@ TEST_CASE("a Hohmann transfer by two burns to target speeds circularizes at the 
   const double r1 = 6.778e6, r2 = 4.2164e7, a = (r1 + r2) / 2;
   const double v_transfer_p = std::sqrt(mu() * (2 / r1 - 1 / a)), v2 = std::sqrt(mu() / r2);
   post::PhaseInput<> first = burn({.target_speed = v_transfer_p});
-  first.end = {"TA", kPi};
+  first.end = {"TRUAN", kPi};
   post::PhaseInput<> second{
       .name = "circularize", .impulse = post::ImpulsiveBurn<>{.target_speed = v2}, .end = {"time_since_event", 1.0}};
   const auto result = on(circle(r1)).run({first, second}, with_orbit());
