@@ -87,6 +87,36 @@ TEST_CASE("Figure 29's deck, run, written and read again, is the same run; writt
   CHECK(post::write_deck(second.trajectory, second.search.formulation, second.search.options) == text);
 }
 
+TEST_CASE("start and jettison controls are written as AZL and WJETT and read back to the same handles") {
+  post::SearchFormulation formulation = ascent_optimization::formulation();
+  formulation.controls.push_back({.name = "launch_azimuth_deg",
+                                  .handle = post::control::Start{&post::LaunchSite<>::azimuth},
+                                  .initial = 90.0,
+                                  .perturbation = 1e-3,
+                                  .unit = ascent_optimization::kDegree,
+                                  .scale = 1.0});
+  formulation.controls.push_back({.name = "booster_jettison_lb",
+                                  .handle = post::control::JettisonMass{"9"},
+                                  .initial = 665000.0,
+                                  .perturbation = 1.0,
+                                  .unit = example::english::kPoundMass,
+                                  .scale = 1000.0});
+  const post::DeckRun run =
+      run_of(post::write_deck(cpp_case(), formulation, ascent_optimization::options()), "written.inp");
+  REQUIRE(run.search.formulation.controls.size() == 11);
+  const post::Control &azimuth = run.search.formulation.controls[9], &jettison = run.search.formulation.controls[10];
+  CHECK(azimuth.name == "AZL at 1");
+  REQUIRE(std::holds_alternative<post::control::Start>(azimuth.handle));
+  CHECK(std::get<post::control::Start>(azimuth.handle).field == &post::LaunchSite<>::azimuth);
+  CHECK(azimuth.initial == 90.0);
+  CHECK(azimuth.unit == doctest::Approx(ascent_optimization::kDegree).epsilon(1e-15));
+  CHECK(jettison.name == "WJETT at 9");
+  REQUIRE(std::holds_alternative<post::control::JettisonMass>(jettison.handle));
+  CHECK(std::get<post::control::JettisonMass>(jettison.handle).phase == "9");
+  CHECK(jettison.initial == 665000.0);
+  CHECK(*jettison.scale == doctest::Approx(1000.0).epsilon(1e-15));
+}
+
 TEST_CASE("what a deck cannot express is refused, named") {
   post::DeckTrajectory trajectory = cpp_case();
   const auto refusal = [&] {

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "post/core/units.hpp"
+#include "post/dynamics/launch_site.hpp"
 #include "post/io/deck_reading.hpp"
+#include "post/io/deck_trajectory.hpp"
 #include "post/optimize/search.hpp"
 #include "post/optimize/trajectory_problem.hpp"
 #include "post/vehicle/flight_variables.hpp"
@@ -172,8 +174,11 @@ class DeckSearchReader {
   }
 
   /// Control `k`: INDVR(k) set at the event INDPH(k) to U(k). The names read: PITPCn, YAWPCn,
-  /// ROLPCn (n = 1-4: the steering polynomial's coefficients, deg/s^(n-1)), WGTSG at the first
-  /// event (the launch weight, lb), and CRITR (the VALUE of event INDPH(k)'s criterion).
+  /// ROLPCn (n = 1-4: the steering polynomial's coefficients, deg/s^(n-1)); at the first event
+  /// WGTSG (the launch weight, lb) and the start's ALTITO, GCLAT, LONG, AZL and velocity (VELR,
+  /// GAMMAR, AZVELR, or with NPC(3) = 2 VELI, GAMMAI, AZVELI; seed: "suppose the initial velocity
+  /// (VELI) is to be used as a control parameter"); WJETT (the weight jettisoned at the event,
+  /// lb); and CRITR (the VALUE of event INDPH(k)'s criterion).
   Control control(int k) const {
     const NamelistValue& name = element("INDVR", k, "the control's name");
     if (name.kind != NamelistValue::Kind::text)
@@ -213,6 +218,18 @@ class DeckSearchReader {
       control.unit = UnitConstants{}.kilograms_per_pound_mass;
       return control;
     }
+    if (*e == 0)
+      if (const std::optional<double LaunchSite<>::*> field =
+              deck_start_field(variable, deck_.flag(0, "NPC", 3, 4) == 2)) {
+        control.handle = control::Start{*field};
+        control.unit = to_si(1.0, find_deck_variable("GENDAT", variable)->dimension, UnitSystem::english);
+        return control;
+      }
+    if (variable == "WJETT" && *e > 0) {
+      control.handle = control::JettisonMass{deck_.event_name(*e)};
+      control.unit = UnitConstants{}.kilograms_per_pound_mass;
+      return control;
+    }
     if (variable == "CRITR" && *e > 0) {
       const NamelistValue* criterion = deck_.given(*e, "CRITR");
       const FlightVariableInfo<double>* info =
@@ -225,8 +242,9 @@ class DeckSearchReader {
     deck_.fail(name.at,
                "INDVR(" + std::to_string(k) + ") = " + variable + " at event " + deck_.event_name(*e) +
                    " is not a control post run sets yet",
-               "use PITPCn, YAWPCn or ROLPCn (a steering coefficient), WGTSG at the first event, or CRITR "
-               "(an event's VALUE)");
+               "use PITPCn, YAWPCn or ROLPCn (a steering coefficient), WGTSG or a start value (ALTITO, "
+               "GCLAT, LONG, AZL, the velocity NPC(3) selects) at the first event, WJETT, or CRITR (an "
+               "event's VALUE)");
   }
 
   /// Dependent variable `k`.

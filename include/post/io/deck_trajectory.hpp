@@ -9,6 +9,7 @@
 /// seed gives (Tables 11 and 12, the decks' comments); any other value of a flag is refused with
 /// the flag named, never replaced by a default. docs/decks.md lists what is read.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -54,6 +55,24 @@ struct DeckTrajectory {
   SimulationOptions options;
   PrintBlock print;  ///< PRNT at PINC (English)
 };
+
+/// \brief The first-event inputs that set the start, as the search's controls may name them.
+inline constexpr std::array<std::string_view, 10> kDeckStartNames{"ALTITO", "GCLAT",  "LONG", "AZL",    "VELR",
+                                                                  "GAMMAR", "AZVELR", "VELI", "GAMMAI", "AZVELI"};
+
+/// \brief The field of the start that first-event input `name` sets, if it is one: the position,
+/// the launch azimuth, and the velocity of the kind NPC(3) selects (`inertial`: VELI, GAMMAI,
+/// AZVELI; else VELR, GAMMAR, AZVELR).
+inline std::optional<double LaunchSite<>::*> deck_start_field(std::string_view name, bool inertial) {
+  if (name == "ALTITO") return &LaunchSite<>::altitude;
+  if (name == "GCLAT") return &LaunchSite<>::geocentric_latitude;
+  if (name == "LONG") return &LaunchSite<>::longitude;
+  if (name == "AZL") return &LaunchSite<>::azimuth;
+  if (name == (inertial ? "VELI" : "VELR")) return &LaunchSite<>::relative_speed;
+  if (name == (inertial ? "GAMMAI" : "GAMMAR")) return &LaunchSite<>::relative_flight_path_angle;
+  if (name == (inertial ? "AZVELI" : "AZVELR")) return &LaunchSite<>::relative_heading;
+  return std::nullopt;
+}
 
 namespace detail {
 

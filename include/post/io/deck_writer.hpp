@@ -19,6 +19,7 @@
 #include "post/core/one_of.hpp"
 #include "post/core/units.hpp"
 #include "post/io/deck_trajectory.hpp"
+#include "post/io/deck_vocabulary.hpp"
 #include "post/io/namelist.hpp"
 #include "post/io/namelist_writer.hpp"
 #include "post/optimize/search.hpp"
@@ -210,12 +211,24 @@ class DeckWriter {
               kRadiansPerDegree<double>};
     }
     if (std::holds_alternative<control::LaunchMass>(control.handle)) return {"WGTSG", "1", kPound};
+    if (const auto* start = std::get_if<control::Start>(&control.handle)) {
+      const bool inertial = trajectory_.site.velocity == StartVelocity::inertial;
+      for (const std::string_view name : kDeckStartNames)
+        if (deck_start_field(name, inertial) == start->field)
+          return {std::string(name), "1",
+                  to_si(1.0, find_deck_variable("GENDAT", name)->dimension, UnitSystem::english)};
+      refuse("the control " + control.name + " (a start value other than position, azimuth and velocity)",
+             "control the altitude, latitude, longitude, launch azimuth or the start's velocity");
+    }
+    if (const auto* jettison = std::get_if<control::JettisonMass>(&control.handle))
+      return {"WJETT", event_number(phase_index(jettison->phase)), kPound};
     if (const auto* end = std::get_if<control::EndValue>(&control.handle)) {
       const std::size_t k = phase_index(end->phase);
       const FlightVariableInfo<double>& info = find_flight_variable<double>(trajectory_.phases[k].end.variable);
       return {"CRITR", event_number(k + 1), to_si(1.0, info.dimension, UnitSystem::english)};
     }
-    refuse("the control " + control.name + "'s handle", "use a steering coefficient, the launch mass or an end value");
+    refuse("the control " + control.name + "'s handle",
+           "use a steering coefficient, the launch mass, a start value, a jettison or an end value");
   }
 
   void first_event(NamelistGroup& group) const {
