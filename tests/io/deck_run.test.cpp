@@ -178,6 +178,10 @@ TEST_CASE("a run refuses what it does not read, at the card, naming the input") 
     CHECK(refusal(changed("CRITR = 4HTIME, VALUE = 15.,", "CRITR = 4HTIMX, VALUE = 15.,"))
               .find("CRITR names TIMX, which the library's dictionary does not have") != std::string::npos);
   }
+  SUBCASE("an engine given where NPC(9) flies without propulsion") {
+    CHECK(refusal(changed("    NPC(9) = 1, NENG = 1,", "    NENG = 1,"))
+              .find("event 1 gives an engine while NPC(9) is 0 (no propulsion)") != std::string::npos);
+  }
   SUBCASE("a new stage without its propellant") {
     CHECK(refusal(changed("    WPROPI = 809000.05438804,\n", ""))
               .find("event 9 has no WPROPI (a new stage's propellant: the event changes the vehicle)") !=

@@ -314,7 +314,15 @@ class DeckTrajectoryReader {
   /// vacuum thrust TVC1T, weight flow WD1T and exit area AE1T (Figure 38's constant tables).
   std::vector<AllModels::engine<double>> engines(std::size_t e) const {
     refuse_flag_other_than(e, 9, {0, 1}, "0 (no propulsion) or 1 (rocket engines)");
-    if (deck_.flag(e, "NPC", 9, 0) == 0) return {};
+    if (deck_.flag(e, "NPC", 9, 0) == 0) {
+      // Engines given at an event that flies without propulsion are an input error, not dropped.
+      for (const char* table : {"TVC1T", "WD1T", "AE1T"})
+        if (gives_table(e, table) || deck_.given(e, "NENG"))
+          deck_.fail(deck_.general(e).at,
+                     "event " + deck_.event_name(e) + " gives an engine while NPC(9) is 0 (no propulsion)",
+                     "give NPC(9) = 1 for rocket thrust, or leave the engine's NENG and tables out");
+      return {};
+    }
     const NamelistValue* count = deck_.in_effect(e, "NENG");
     if (count == nullptr || deck_.whole(*count, "NENG") != 1)
       deck_.fail(count ? count->at : deck_.general(e).at, "post run reads one rocket engine (NENG = 1) so far",
