@@ -58,15 +58,85 @@ inline void print_iteration(std::ostream& out, const post::IterationRecord& r, c
   out << line << std::flush;
 }
 
+/// Reports a search's result: its status, controls, constraints and objective, in the run's units,
+/// as text on `report` and as members of the problem's JSON object on `json`.
+template <class Model>
+void report_search(const post::SearchResult& result, const Model& model, const post::DeckSearch& search,
+                   const RunSettings& settings, std::ostream& report, std::ostream& json) {
+  report << "status: " << post::to_string(result.status) << (result.message.empty() ? "" : " (" + result.message + ")")
+         << ", " << result.iterations.size() - 1 << " iterations, " << result.trajectory_runs << " trajectories\n";
+  json << ", \"status\": \"" << post::to_string(result.status) << "\", \"iterations\": " << result.iterations.size() - 1
+       << ", \"trajectory_runs\": " << result.trajectory_runs << ", \"p2\": " << number(result.p2)
+       << ", \"ctha_deg\": " << (result.ctha_deg ? number(*result.ctha_deg) : "null");
+  report << "controls:\n";
+  json << ", \"controls\": [";
+  for (std::size_t j = 0; j < model.control_count(); ++j) {
+    const double value = result.controls[static_cast<Eigen::Index>(j)];
+    report << "  " << model.control_name(j) << " = " << number(value) << '\n';
+    json << (j ? ", " : "") << "{\"name\": " << post::json_string(model.control_name(j))
+         << ", \"value\": " << number(value) << '}';
+  }
+  json << "], \"constraints\": [";
+  report << "constraints:\n";
+  for (std::size_t i = 0; i < search.targets.size(); ++i) {
+    const post::DeckQuantity& quantity = search.targets[i];
+    const post::Target& target = search.formulation.targets[i];
+    const double value =
+        in_units(result.evaluation.dependent[static_cast<Eigen::Index>(i)], quantity.dimension, settings);
+    const double desired = in_units(target.value, quantity.dimension, settings);
+    const double tolerance =
+        in_units(target.tolerance, quantity.dimension, settings) - in_units(0.0, quantity.dimension, settings);
+    report << "  " << quantity.name << " at " << quantity.event << " = " << number(value) << " (" << number(desired)
+           << " +- " << number(tolerance) << ' ' << post::unit_symbol(quantity.dimension, settings.units) << ")\n";
+    json << (i ? ", " : "") << "{\"name\": " << post::json_string(quantity.name)
+         << ", \"event\": " << post::json_string(quantity.event) << ", \"value\": " << number(value)
+         << ", \"desired\": " << number(desired) << ", \"tolerance\": " << number(tolerance) << '}';
+  }
+  json << ']';
+  if (search.objective) {
+    const double value = in_units(result.evaluation.objective, search.objective->dimension, settings);
+    report << "objective: " << search.objective->name << " at " << search.objective->event << " = " << number(value)
+           << ' ' << post::unit_symbol(search.objective->dimension, settings.units) << '\n';
+    json << ", \"objective\": {\"name\": " << post::json_string(search.objective->name)
+         << ", \"event\": " << post::json_string(search.objective->event) << ", \"value\": " << number(value) << '}';
+  }
+}
+
+/// Writes the final trajectory's profile (CSV) and, when asked, its plot (PNG).
+inline void write_profile_and_plot(const post::SimulationResult<>& flown, post::PrintBlock profile,
+                                   const std::string& title, std::size_t problem, const RunSettings& settings,
+                                   std::ostream& report) {
+  const std::string png_path = for_problem(settings.plot, problem);
+  const std::string csv_path = for_problem(
+      !settings.profile.empty() || settings.plot.empty() ? settings.profile : settings.plot + ".csv", problem);
+  if (csv_path.empty()) return;
+  if (profile.variables.empty()) profile.variables = {"time", "altitude", "inertial_speed", "weight"};
+  if (profile.variables.front() != "time" && profile.variables.front() != "TIME")
+    profile.variables.insert(profile.variables.begin(), "time");
+  {
+    std::ofstream csv(csv_path);
+    if (!csv) throw post::InputError("cannot write the profile " + csv_path, "give a writable path");
+    post::write_profile(csv, flown, profile);
+  }
+  report << "wrote " << csv_path << '\n';
+  if (png_path.empty()) return;
+  std::vector<std::string> columns;
+  for (const std::string& name : profile.variables) {
+    const auto& info = post::find_flight_variable<double>(name);
+    columns.push_back(std::string(info.name) + ", " + std::string(post::unit_symbol(info.dimension, settings.units)));
+  }
+  plot_profile(csv_path, columns, png_path, title.empty() ? "problem " + std::to_string(problem + 1) : title);
+  report << "wrote " << png_path << '\n';
+}
+
 }  // namespace detail
 
 /// `post run` of problem `problem` (0-based), `run`, flown by `simulator`: the iteration summary
-/// as it goes, the optimum and the print block on standard output (with `settings.json` the
-/// progress on standard error and the result as the returned JSON object).
+/// as it goes, the optimum, the phase summary and the print block on standard output (with
+/// `settings.json` the progress on standard error and the result as the returned JSON object).
 template <class Simulator>
 RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simulator& simulator,
                        const RunSettings& settings) {
-  using detail::number;
   std::ostream& report = settings.json ? std::cerr : std::cout;  // progress goes beside the JSON
   const post::DeckTrajectory& trajectory = run.trajectory;
   const post::DeckSearch& search = run.search;
@@ -88,55 +158,15 @@ RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simu
                                                    trajectory.options);
     post::SearchOptions options = search.options;
     options.threads = settings.threads;
-    const double objective_unit =
-        search.objective ? post::to_si(1.0, search.objective->dimension, settings.units) : 1.0;
-    const std::string objective_label =
-        search.objective ? search.objective->name + ", " +
-                               std::string(post::unit_symbol(search.objective->dimension, settings.units))
+    const post::Dimension dimension = search.objective ? search.objective->dimension : post::Dimension::dimensionless;
+    const std::string label =
+        search.objective ? search.objective->name + ", " + std::string(post::unit_symbol(dimension, settings.units))
                          : "objective";
     const post::SearchResult result = post::projected_gradient(model, options, [&](post::IterationRecord record) {
-      record.objective /= objective_unit;
-      detail::print_iteration(report, record, objective_label);
+      record.objective = detail::in_units(record.objective, dimension, settings);
+      detail::print_iteration(report, record, label);
     });
-    report << "status: " << post::to_string(result.status)
-           << (result.message.empty() ? "" : " (" + result.message + ")") << ", " << result.iterations.size() - 1
-           << " iterations, " << result.trajectory_runs << " trajectories\n";
-    json << ", \"status\": \"" << post::to_string(result.status)
-         << "\", \"iterations\": " << result.iterations.size() - 1
-         << ", \"trajectory_runs\": " << result.trajectory_runs << ", \"p2\": " << number(result.p2)
-         << ", \"ctha_deg\": " << (result.ctha_deg ? number(*result.ctha_deg) : "null");
-    report << "controls:\n";
-    json << ", \"controls\": [";
-    for (std::size_t j = 0; j < model.control_count(); ++j) {
-      const double value = result.controls[static_cast<Eigen::Index>(j)];
-      report << "  " << model.control_name(j) << " = " << number(value) << '\n';
-      json << (j ? ", " : "") << "{\"name\": " << post::json_string(model.control_name(j))
-           << ", \"value\": " << number(value) << '}';
-    }
-    json << "], \"constraints\": [";
-    report << "constraints:\n";
-    for (std::size_t i = 0; i < search.targets.size(); ++i) {
-      const post::DeckQuantity& quantity = search.targets[i];
-      const post::Target& target = search.formulation.targets[i];
-      const double value =
-          detail::in_units(result.evaluation.dependent[static_cast<Eigen::Index>(i)], quantity.dimension, settings);
-      const double desired = detail::in_units(target.value, quantity.dimension, settings);
-      const double tolerance = detail::in_units(target.tolerance, quantity.dimension, settings) -
-                               detail::in_units(0.0, quantity.dimension, settings);
-      report << "  " << quantity.name << " at " << quantity.event << " = " << number(value) << " (" << number(desired)
-             << " +- " << number(tolerance) << ' ' << post::unit_symbol(quantity.dimension, settings.units) << ")\n";
-      json << (i ? ", " : "") << "{\"name\": " << post::json_string(quantity.name)
-           << ", \"event\": " << post::json_string(quantity.event) << ", \"value\": " << number(value)
-           << ", \"desired\": " << number(desired) << ", \"tolerance\": " << number(tolerance) << '}';
-    }
-    json << ']';
-    if (search.objective) {
-      const double value = result.evaluation.objective / objective_unit;
-      report << "objective: " << search.objective->name << " at " << search.objective->event << " = " << number(value)
-             << ' ' << post::unit_symbol(search.objective->dimension, settings.units) << '\n';
-      json << ", \"objective\": {\"name\": " << post::json_string(search.objective->name)
-           << ", \"event\": " << post::json_string(search.objective->event) << ", \"value\": " << number(value) << '}';
-    }
+    detail::report_search(result, model, search, settings, report, json);
     flown = model.evaluate(result.controls).result;
   }
 
@@ -150,36 +180,11 @@ RunOutcome run_problem(const post::DeckRun& run, std::size_t problem, const Simu
     for (std::size_t k = 0; k < block.variables.size(); ++k) {
       const auto& info = post::find_flight_variable<double>(block.variables[k]);
       json << (k ? ", " : "") << post::json_string(block.variables[k]) << ": "
-           << number(post::from_si(last.*info.field, info.dimension, settings.units));
+           << detail::number(post::from_si(last.*info.field, info.dimension, settings.units));
     }
     json << '}';
   }
-  const std::string png_path = detail::for_problem(settings.plot, problem);
-  const std::string csv_path = detail::for_problem(
-      !settings.profile.empty() || settings.plot.empty() ? settings.profile : settings.plot + ".csv", problem);
-  if (!csv_path.empty()) {
-    post::PrintBlock profile = block;
-    if (profile.variables.empty()) profile.variables = {"time", "altitude", "inertial_speed", "weight"};
-    if (profile.variables.front() != "time" && profile.variables.front() != "TIME")
-      profile.variables.insert(profile.variables.begin(), "time");
-    {
-      std::ofstream csv(csv_path);
-      if (!csv) throw post::InputError("cannot write the profile " + csv_path, "give a writable path");
-      post::write_profile(csv, flown, profile);
-    }
-    report << "wrote " << csv_path << '\n';
-    if (!png_path.empty()) {
-      std::vector<std::string> columns;
-      for (const std::string& name : profile.variables) {
-        const auto& info = post::find_flight_variable<double>(name);
-        columns.push_back(std::string(info.name) + ", " +
-                          std::string(post::unit_symbol(info.dimension, settings.units)));
-      }
-      plot_profile(csv_path, columns, png_path,
-                   trajectory.title.empty() ? "problem " + std::to_string(problem + 1) : trajectory.title);
-      report << "wrote " << png_path << '\n';
-    }
-  }
+  detail::write_profile_and_plot(flown, block, trajectory.title, problem, settings, report);
   json << '}';
   return {json.str()};
 }

@@ -90,14 +90,16 @@ class DeckSearchReader {
     }
     search.options.max_iterations = static_cast<std::size_t>(count("MAXITR", 50, 1, 100000));
     search.options.control_tolerance = optional_positive("UTOL", search.options.control_tolerance);
-    for (const char* name : {"CONEPS", "PCTCC", "NPAD", "PDLMAX", "TABL", "TABLY"})
-      if (const NamelistAssignment* given = deck_.search().find(name))
-        deck_.fail(given->at, std::string(name) + " is not read by post run yet (the seed does not define its use)",
-                   "leave it out: the library's step and convergence rules apply (OPTTOL and UTOL set the "
-                   "tolerances)");
+    if (const NamelistAssignment* given = deck_.search().find("CONEPS"))
+      deck_.fail(given->at, "CONEPS is not read by post run (the seed does not define its elements)",
+                 "leave it out and give this library's OPTTOL and UTOL for the convergence tolerances");
+    if (const NamelistAssignment* given = deck_.search().find("PCTCC"))
+      deck_.fail(given->at,
+                 "PCTCC (the fractional change of the controls in the first trial step) is not read by post run yet",
+                 "leave it out: the library sizes its first step in the weighted controls");
     if (const NamelistValue* debug = deck_.searched("IDEB"); debug && deck_.whole(*debug, "IDEB") != 0)
       deck_.fail(debug->at, "IDEB (the trial-step summary) is not printed by post run yet",
-                 "leave IDEB out; post run --json gives every iteration");
+                 "leave IDEB out; post run prints the summary of every iteration");
     return search;
   }
 
