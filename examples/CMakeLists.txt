@@ -100,6 +100,12 @@ if(POST_BUILD_TESTS)
     COMMAND cruise_point_performance --output-dir ${CMAKE_CURRENT_BINARY_DIR}/cruise_point_performance_output)
   set_tests_properties(example_cruise_point_performance_files PROPERTIES
     PASS_REGULAR_EXPRESSION "wrote .*search.json.*wrote .*envelope.csv")
+  # Under the sanitizers the regression tests (tests/CMakeLists.txt) run these two --json commands
+  # again and compare every number: once is enough there (a minute of the -O0 build's CI time).
+  if(POST_SANITIZE)
+    set_tests_properties(example_transtage_transfer_json example_cruise_point_performance_json
+      PROPERTIES DISABLED TRUE)
+  endif()
   add_test(NAME example_ssto_entry_json COMMAND ssto_entry --json)
   set_tests_properties(example_ssto_entry_json PROPERTIES
     PASS_REGULAR_EXPRESSION "^\\{\"status\": \"converged\", \"runs\": \\[\\{\"name\": \"pull_out\", \"status\": \"converged\".*\"crossrange_nmi\": -1(09[5-9]|10[0-4])")

@@ -144,6 +144,29 @@ TEST_CASE("the deck's $SEARCH is Example 1's formulation, and its optimum is the
   CHECK(deck_result.p2 <= 1.0);
 }
 
+TEST_CASE("a second problem given as its $SEARCH alone flies the first problem's events") {
+  // Figure 32's form: after ENDPRB, a $SEARCH that targets the burnout speed by the launch weight.
+  const std::string text = changed("    ENDJOB = 1,\n", "") +
+                           "P$SEARCH\n    SRCHM = 4, NINDV = 1, INDVR = 5HWGTSG, INDPH = 1., U = 4.0E6, PERT = 2.,\n"
+                           "    NDEPV = 1, DEPVR = 4HVELI, DEPVAL = 25000., DEPTL = .1,\n    ENDJOB = 1,\n $\n";
+  const post::NamelistDeck deck = post::read_namelist_deck(text, "two_problems.inp");
+  const post::DeckHistory history(deck, post::deck_problems(deck));
+  REQUIRE(history.problems().size() == 2);
+  const post::DeckRun first = post::deck_run(history, 0), second = post::deck_run(history, 1);
+  REQUIRE(second.trajectory.phases.size() == first.trajectory.phases.size());
+  REQUIRE(second.search.formulation.controls.size() == 1);
+  CHECK(!second.search.formulation.objective);
+  const example::AscentSimulator simulator = simulator_of(second.trajectory);
+  const ascent_optimization::Problem problem(simulator, second.trajectory.phases, second.search.formulation,
+                                             second.trajectory.options);
+  const post::SearchResult result = ascent_optimization::solve(problem, second.search.options);
+  CHECK(result.status == post::SearchStatus::converged);
+  CHECK(std::abs(result.evaluation.dependent[0] / ascent_optimization::kFoot - 25000.0) <= 0.1);
+  // The deck's launch weight, 4 033 281 lb, burns out at about 25 853 ft/s: a slower burnout
+  // needs a heavier vehicle.
+  CHECK(result.controls[0] > 4.04e6);
+}
+
 TEST_CASE("a run refuses what it does not read, at the card, naming the input") {
   SUBCASE("an atmosphere option it does not fly") {
     const std::string message = refusal(changed("NPC(5) = 2,", "NPC(5) = 3,"));
