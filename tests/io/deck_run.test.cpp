@@ -201,6 +201,9 @@ TEST_CASE("a run refuses what it does not read, at the card, naming the input") 
     CHECK(refusal(changed("CRITR = 4HTIME, VALUE = 15.,", "CRITR = 4HTIMX, VALUE = 15.,"))
               .find("CRITR names TIMX, which the library's dictionary does not have") != std::string::npos);
   }
+  SUBCASE("an acceleration limit that is no limit") {
+    CHECK(refusal(changed("ASMAX = 3.,", "ASMAX = 0.,")).find("ASMAX is 0 g") != std::string::npos);
+  }
   SUBCASE("an engine given where NPC(9) flies without propulsion") {
     CHECK(refusal(changed("    NPC(9) = 1, NENG = 1,", "    NENG = 1,"))
               .find("event 1 gives an engine while NPC(9) is 0 (no propulsion)") != std::string::npos);

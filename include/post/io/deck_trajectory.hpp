@@ -10,6 +10,7 @@
 /// the flag named, never replaced by a default. docs/decks.md lists what is read.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -244,10 +245,15 @@ class DeckTrajectoryReader {
     refuse_flag_other_than(e, 2, {1}, "1 (fourth-order Runge-Kutta)");
     if (e == 0 || deck_.given(e, "NPC", 7) || deck_.given(e, "ASMAX")) {
       refuse_flag_other_than(e, 7, {0, 1}, "0 (no limit) or 1 (throttling to ASMAX)");
-      input.max_acceleration =
-          deck_.flag(e, "NPC", 7, 0) == 0
-              ? -1.0
-              : deck_.required_si(e, "ASMAX", "NPC(7) = 1 limits the acceleration to it") * kStandardGravity;
+      if (deck_.flag(e, "NPC", 7, 0) == 0) {
+        input.max_acceleration = -1.0;
+      } else {
+        const double limit = deck_.required_si(e, "ASMAX", "NPC(7) = 1 limits the acceleration to it");
+        if (!(limit > 0.0 && std::isfinite(limit)))  // the library reads <= 0 as no limit: not silently here
+          deck_.fail(deck_.in_effect(e, "ASMAX")->at, "ASMAX is " + DeckReading::number_name(limit) + " g",
+                     "give a positive limit in g with NPC(7) = 1, or NPC(7) = 0 for none");
+        input.max_acceleration = limit * kStandardGravity;
+      }
     }
     return input;
   }
