@@ -495,8 +495,9 @@ class RigidBody6 {
   }
 
   /// The derivative under gravity alone (within the ground constraint), with no mass flow and no
-  /// moment.
-  State free_motion(const Data& active, const State& x, const MassPropertiesAt<T>& mass) const {
+  /// moment; flattened, so that an integrator's stage inlines it whole (the 6DOF line of
+  /// benchmarks/simulator_ratios: 1.32 times the hand-written instructions, 1.53 without).
+  [[gnu::flatten]] State free_motion(const Data& active, const State& x, const MassPropertiesAt<T>& mass) const {
     Vector3<Eci, T> gravity = environment_.gravity().acceleration(x.position);
     constrain(active.constraint, environment_.planet(), x.position, x.velocity, gravity);
     return {x.velocity,

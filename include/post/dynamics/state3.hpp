@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <concepts>
 
 #include "post/core/frames.hpp"
 #include "post/core/scalar.hpp"
@@ -29,25 +30,30 @@ struct State3 {
   T heating_indicator{};  ///< integral of q V_A (times the angle-of-attack factor)
   [[no_unique_address]] Losses losses{};
 
+  /// \brief The state whose every member is `f` of the same member of `a` and of `more...`: the
+  /// vectors' components as Eigen objects (so `f` may return an expression), the scalars as
+  /// scalars. An integrator's linear combination of states in one pass, with no state per
+  /// operation (integrate/rk4.hpp).
+  template <class F, std::same_as<State3>... More>
+  friend State3 combine_members(const F& f, const State3& a, const More&... more) {
+    State3 c;
+    c.position.components() = f(a.position.components(), more.position.components()...);
+    c.velocity.components() = f(a.velocity.components(), more.velocity.components()...);
+    c.mass = f(a.mass, more.mass...);
+    c.heat_load = f(a.heat_load, more.heat_load...);
+    c.heating_indicator = f(a.heating_indicator, more.heating_indicator...);
+    c.losses = combine_members(f, a.losses, more.losses...);
+    return c;
+  }
+
   friend State3 operator+(const State3& a, const State3& b) {
-    return {a.position + b.position,
-            a.velocity + b.velocity,
-            a.mass + b.mass,
-            a.heat_load + b.heat_load,
-            a.heating_indicator + b.heating_indicator,
-            a.losses + b.losses};
+    return combine_members([](const auto& p, const auto& q) { return p + q; }, a, b);
   }
   friend State3 operator-(const State3& a, const State3& b) {
-    return {a.position - b.position,
-            a.velocity - b.velocity,
-            a.mass - b.mass,
-            a.heat_load - b.heat_load,
-            a.heating_indicator - b.heating_indicator,
-            a.losses - b.losses};
+    return combine_members([](const auto& p, const auto& q) { return p - q; }, a, b);
   }
   friend State3 operator*(const State3& a, const T& factor) {
-    return {a.position * factor,  a.velocity * factor,          a.mass * factor,
-            a.heat_load * factor, a.heating_indicator * factor, a.losses * factor};
+    return combine_members([&](const auto& p) { return p * factor; }, a);
   }
 
   /// \brief The seven components (r, v, m) the error norms control: the heating and loss

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 
 #include "post/core/frames.hpp"
@@ -40,35 +41,33 @@ struct State6 {
   /// \brief The attitude as a unit quaternion.
   Quaternion<Body, Eci, T> q_body_eci() const { return Quaternion<Body, Eci, T>(attitude).normalized(); }
 
+  /// \brief The state whose every member is `f` of the same member of `a` and of `more...`: the
+  /// vectors' components as Eigen objects (so `f` may return an expression), the scalars as
+  /// scalars. An integrator's linear combination of states in one pass, with no state per
+  /// operation (integrate/rk4.hpp).
+  template <class F, std::same_as<State6>... More>
+  friend State6 combine_members(const F& f, const State6& a, const More&... more) {
+    State6 c;
+    c.position.components() = f(a.position.components(), more.position.components()...);
+    c.velocity.components() = f(a.velocity.components(), more.velocity.components()...);
+    c.mass = f(a.mass, more.mass...);
+    c.heat_load = f(a.heat_load, more.heat_load...);
+    c.heating_indicator = f(a.heating_indicator, more.heating_indicator...);
+    c.attitude = f(a.attitude, more.attitude...);
+    c.body_rates.components() = f(a.body_rates.components(), more.body_rates.components()...);
+    for (std::size_t i = 0; i < K; ++i)
+      c.controls[i] = f(a.controls[i], more.controls[i]...);
+    return c;
+  }
+
   friend State6 operator+(const State6& a, const State6& b) {
-    return {a.position + b.position,
-            a.velocity + b.velocity,
-            a.mass + b.mass,
-            a.heat_load + b.heat_load,
-            a.heating_indicator + b.heating_indicator,
-            Coefficients(a.attitude + b.attitude),
-            a.body_rates + b.body_rates,
-            each(a.controls, b.controls, [](const T& p, const T& q) { return p + q; })};
+    return combine_members([](const auto& p, const auto& q) { return p + q; }, a, b);
   }
   friend State6 operator-(const State6& a, const State6& b) {
-    return {a.position - b.position,
-            a.velocity - b.velocity,
-            a.mass - b.mass,
-            a.heat_load - b.heat_load,
-            a.heating_indicator - b.heating_indicator,
-            Coefficients(a.attitude - b.attitude),
-            a.body_rates - b.body_rates,
-            each(a.controls, b.controls, [](const T& p, const T& q) { return p - q; })};
+    return combine_members([](const auto& p, const auto& q) { return p - q; }, a, b);
   }
   friend State6 operator*(const State6& a, const T& factor) {
-    return {a.position * factor,
-            a.velocity * factor,
-            a.mass * factor,
-            a.heat_load * factor,
-            a.heating_indicator * factor,
-            Coefficients(a.attitude * factor),
-            a.body_rates * factor,
-            each(a.controls, a.controls, [&](const T& p, const T&) { return p * factor; })};
+    return combine_members([&](const auto& p) { return p * factor; }, a);
   }
 
   /// \brief The components (r, v, m, q, omega and the controls') the error norms control.
@@ -90,15 +89,6 @@ struct State6 {
   }
 
  private:
-  /// `f(a_i, b_i)` for each control state.
-  template <class F>
-  static std::array<T, K> each(const std::array<T, K>& a, const std::array<T, K>& b, const F& f) {
-    std::array<T, K> c;
-    for (std::size_t i = 0; i < K; ++i)
-      c[i] = f(a[i], b[i]);
-    return c;
-  }
-
   bool controls_finite() const {
     using std::isfinite;
     for (const T& c : controls)

@@ -7,19 +7,34 @@
 
 namespace post {
 
+/// \brief `f(x, more...)`: member by member where the state offers `combine_members(f, x,
+/// more...)` (found by argument-dependent lookup; State3, State6), in one pass without an
+/// intermediate state per operation, else on the whole states with their operators.
+template <class State, class F, class... More>
+State combine(const F& f, const State& x, const More&... more) {
+  if constexpr (requires { combine_members(f, x, more...); })
+    return combine_members(f, x, more...);
+  else
+    return f(x, more...);
+}
+
 /// \brief One step of the classical Runge-Kutta method (Kutta 1901):
 /// `k1 = f(t, x)`, `k2 = f(t + h/2, x + h/2 k1)`, `k3 = f(t + h/2, x + h/2 k2)`,
 /// `k4 = f(t + h, x + h k3)`, `x(t + h) = x + h/6 (k1 + 2 k2 + 2 k3 + k4)`.
 /// \param rhs `rhs(t, x)` returns dx/dt, of the type of `x`
-/// \param x a state with `x + y` and `x * scalar`
+/// \param x a state with `x + y` and `x * scalar` (or `combine_members`)
 template <Scalar T, class State, class Rhs>
 State rk4_step(const Rhs& rhs, const T& t, const State& x, const T& h) {
   const T half = h / T(2);
+  const T sixth = h / T(6);
+  const auto along = [](const T& a) { return [a](const auto& y, const auto& k) { return y + k * a; }; };
   const State k1 = rhs(t, x);
-  const State k2 = rhs(t + half, x + k1 * half);
-  const State k3 = rhs(t + half, x + k2 * half);
-  const State k4 = rhs(t + h, x + k3 * h);
-  return x + (k1 + (k2 + k3) * T(2) + k4) * (h / T(6));
+  const State k2 = rhs(t + half, combine(along(half), x, k1));
+  const State k3 = rhs(t + half, combine(along(half), x, k2));
+  const State k4 = rhs(t + h, combine(along(h), x, k3));
+  return combine([&](const auto& y, const auto& d1, const auto& d2, const auto& d3,
+                     const auto& d4) { return y + (d1 + (d2 + d3) * T(2) + d4) * sixth; },
+                 x, k1, k2, k3, k4);
 }
 
 /// \brief The same method as a tableau, for the generic steppers (`FixedStep<ClassicalRungeKutta4>`).

@@ -19,6 +19,7 @@
 /// dV adds dV to the ideal velocity and `dV - (|v+| - |v-|)` to each frame's thrust-vector loss.
 
 #include <cmath>
+#include <concepts>
 
 #include "post/core/frames.hpp"
 #include "post/core/scalar.hpp"
@@ -41,21 +42,27 @@ struct VelocityLosses {
   T relative_drag_loss{};           ///< Earth-relative
   T relative_gravity_loss{};        ///< Earth-relative
 
-  friend VelocityLosses operator+(const VelocityLosses& a, const VelocityLosses& b) {
-    return {a.ideal_velocity + b.ideal_velocity,
-            a.pressure_loss + b.pressure_loss,
-            a.thrust_vector_loss + b.thrust_vector_loss,
-            a.drag_loss + b.drag_loss,
-            a.gravity_loss + b.gravity_loss,
-            a.relative_thrust_vector_loss + b.relative_thrust_vector_loss,
-            a.relative_drag_loss + b.relative_drag_loss,
-            a.relative_gravity_loss + b.relative_gravity_loss};
+  /// \brief The losses whose every integral is `f` of the same integral of `a` and `more...`
+  /// (the integrators' one-pass combinations: integrate/rk4.hpp).
+  template <class F, std::same_as<VelocityLosses>... More>
+  friend VelocityLosses combine_members(const F& f, const VelocityLosses& a, const More&... more) {
+    return {f(a.ideal_velocity, more.ideal_velocity...),
+            f(a.pressure_loss, more.pressure_loss...),
+            f(a.thrust_vector_loss, more.thrust_vector_loss...),
+            f(a.drag_loss, more.drag_loss...),
+            f(a.gravity_loss, more.gravity_loss...),
+            f(a.relative_thrust_vector_loss, more.relative_thrust_vector_loss...),
+            f(a.relative_drag_loss, more.relative_drag_loss...),
+            f(a.relative_gravity_loss, more.relative_gravity_loss...)};
   }
-  friend VelocityLosses operator-(const VelocityLosses& a, const VelocityLosses& b) { return a + b * T(-1); }
+  friend VelocityLosses operator+(const VelocityLosses& a, const VelocityLosses& b) {
+    return combine_members([](const T& p, const T& q) { return p + q; }, a, b);
+  }
+  friend VelocityLosses operator-(const VelocityLosses& a, const VelocityLosses& b) {
+    return combine_members([](const T& p, const T& q) { return p - q; }, a, b);
+  }
   friend VelocityLosses operator*(const VelocityLosses& a, const T& factor) {
-    return {a.ideal_velocity * factor,     a.pressure_loss * factor,        a.thrust_vector_loss * factor,
-            a.drag_loss * factor,          a.gravity_loss * factor,         a.relative_thrust_vector_loss * factor,
-            a.relative_drag_loss * factor, a.relative_gravity_loss * factor};
+    return combine_members([&](const T& p) { return p * factor; }, a);
   }
 
   bool finite() const {
@@ -68,6 +75,10 @@ struct VelocityLosses {
 
 /// \brief No velocity losses (the default): an empty member of the state, which costs nothing.
 struct NoVelocityLosses {
+  template <class F, class... More>
+  friend NoVelocityLosses combine_members(const F&, NoVelocityLosses, More...) {
+    return {};
+  }
   friend NoVelocityLosses operator+(NoVelocityLosses, NoVelocityLosses) { return {}; }
   friend NoVelocityLosses operator-(NoVelocityLosses, NoVelocityLosses) { return {}; }
   template <Scalar T>
