@@ -4,19 +4,9 @@
 
 #include "post/core/scalar.hpp"
 #include "post/integrate/butcher_tableau.hpp"
+#include "post/integrate/state_combination.hpp"
 
 namespace post {
-
-/// \brief `f(x, more...)`: member by member where the state offers `combine_members(f, x,
-/// more...)` (found by argument-dependent lookup; State3, State6), in one pass without an
-/// intermediate state per operation, else on the whole states with their operators.
-template <class State, class F, class... More>
-State combine(const F& f, const State& x, const More&... more) {
-  if constexpr (requires { combine_members(f, x, more...); })
-    return combine_members(f, x, more...);
-  else
-    return f(x, more...);
-}
 
 /// \brief One step of the classical Runge-Kutta method (Kutta 1901):
 /// `k1 = f(t, x)`, `k2 = f(t + h/2, x + h/2 k1)`, `k3 = f(t + h/2, x + h/2 k2)`,
