@@ -10,6 +10,7 @@ option(POST_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${p
 option(POST_BUILD_PROGRAM "Build the post program, decks from the command line (needs CLI11)" ${post_is_top_level})
 option(POST_WARNINGS_AS_ERRORS "Treat warnings as errors in post's own targets" OFF)
 option(POST_SANITIZE "Build post's own targets with AddressSanitizer and UBSan" OFF)
+option(POST_CHECK_HEADERS "With the tests, compile every public header on its own" ON)
 option(POST_BUILD_FUZZERS "Build the libFuzzer targets (needs clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

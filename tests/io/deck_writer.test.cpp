@@ -131,6 +131,10 @@ TEST_CASE("what a deck cannot express is refused, named") {
     trajectory.phases[2].interrupts.push_back({.name = "q", .variable = "dynamic_pressure", .values = {1e4}});
     CHECK(refusal() == "phase 3's interrupting events, which a deck cannot express yet");
   }
+  SUBCASE("a density multiplier") {
+    trajectory.phases[1].density_multiplier = 1.05;
+    CHECK(refusal() == "phase 2's density multiplier, which a deck cannot express yet");
+  }
   SUBCASE("a steering law other than a polynomial") {
     trajectory.phases[3].pitch = post::SteeringToEvent<double>{};
     CHECK(refusal().find("phase 4's PITPC law") == 0);

@@ -80,6 +80,37 @@ TEST_CASE("a sweep runs every point of its grid, the last input fastest") {
   CHECK(post::DispersionStudy(3, {{"x", post::Normal{0.0, 1.5}}}).fingerprint() != study.fingerprint());
 }
 
+TEST_CASE("the air's handles write a phase's density and wind multipliers, as the same change by hand") {
+  const post::test::ExponentialSimulator air(earth(), post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0),
+                                             post::LaunchSite<>{0.3, 1.0, 1000.0, 0.5});
+  const std::vector<double> alpha{-0.5, 0.5}, mach{0.0, 10.0};
+  const std::vector<post::test::ExponentialSimulator::Phase> phases{
+      {.name = "burn",
+       .stage = post::Stage<>{1.0e4,
+                              4.0e4,
+                              {post::RocketEngine<>{1.0e6, 300.0, 0.0}},
+                              post::LiftDragAerodynamics<>(2.0, post::Table<2>({alpha, mach}, {0.6, 0.3, 0.5, 0.2}),
+                                                           post::Table<2>({alpha, mach}, {0.0, 0.0, 0.0, 0.0}))},
+       .pitch = post::SteeringPolynomial<>{-0.2, {-0.004, 0.0, 0.0}},
+       .step = 0.5,
+       .end = {"time", 30.0}}};
+  using Air = post::control::Air;
+  const post::ParameterSweep sweep(
+      {{"density", {0.9, 1.1}, Air{"burn"}}, {"wind", {0.0, 2.0}, Air{"burn", Air::Value::wind}}});
+  const post::StudyTrajectory trajectory(air, phases, sweep);
+  std::vector<double> speeds;
+  for (std::uint64_t k = 0; k < sweep.runs(); ++k) {
+    const auto v = sweep.draw(k);
+    auto by_hand = phases;
+    by_hand[0].density_multiplier = v[0];
+    by_hand[0].wind_multiplier = v[1];
+    const auto flown = trajectory.fly(v).final.variables;
+    CHECK(flown.relative_speed == air.run(by_hand).final.variables.relative_speed);
+    speeds.push_back(flown.relative_speed);
+  }
+  CHECK(speeds[0] > speeds[2] + 1.0);  // thinner air, less drag
+}
+
 TEST_CASE("a handle the phases cannot take is refused with the input named") {
   const auto base = shooter(200.0);
   const post::ParameterSweep unknown_phase({{"thrust", {2.0}, post::control::Engine{"boost", 0}}});

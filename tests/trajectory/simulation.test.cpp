@@ -8,7 +8,9 @@
 #include <post/trajectory.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <variant>
 
 #include <doctest/doctest.h>
 
@@ -273,6 +275,84 @@ TEST_CASE("the air-relative velocity includes the wind (seed eq. 4)") {
     CHECK(relative_error(s.variables.atmosphere_speed, expected) < 1e-12);
     CHECK(relative_error(s.variables.dynamic_pressure, 0.5 * s.variables.density * expected * expected) < 1e-12);
   }
+}
+
+/// A winged test stage: drag and lift coefficients that vary in angle of attack and Mach.
+post::Stage<> winged_stage() {
+  const std::vector<double> alpha{-0.5, 0.5}, mach{0.0, 10.0};
+  return {1.0e4,
+          4.0e4,
+          {post::RocketEngine<>{1.0e6, 300.0, 0.0}},
+          post::LiftDragAerodynamics<>(2.0, post::Table<2>({alpha, mach}, {0.6, 0.3, 0.5, 0.2}),
+                                       post::Table<2>({alpha, mach}, {-0.8, -0.5, 0.8, 0.5}))};
+}
+
+TEST_CASE("a density multiplier acts as the same multiplier on every aerodynamic coefficient") {
+  // D = 1/2 (k rho) V^2 S C_D = 1/2 rho V^2 S (k C_D): the two runs feel the same forces, and
+  // the dictionary's density and dynamic pressure are k times the model's.
+  const post::Simulator<post::ExponentialAtmosphere<>> air(post::planets::spherical_earth(),
+                                                           post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0),
+                                                           post::LaunchSite<>{0.3, 1.0, 1000.0, 0.5});
+  auto phase = burn("time", 40.0);
+  phase.stage = winged_stage();
+  phase.pitch = post::SteeringPolynomial<>{-0.2, {-0.004, 0.0, 0.0}};
+  auto denser = phase;
+  denser.density_multiplier = 1.15;
+  auto multiplied = phase;
+  auto& tables = std::get<post::LiftDragAerodynamics<>>(*multiplied.stage->aerodynamics);
+  tables.set_drag_multiplier(1.15);
+  tables.set_lift_multiplier(1.15);
+  const auto plain = air.run({phase}), dense = air.run({denser}), scaled = air.run({multiplied});
+  const auto& d = dense.final;
+  CHECK(relative_error(d.state.position.norm(), plain.final.state.position.norm()) > 1e-7);  // the air acts
+  CHECK((d.state.position - scaled.final.state.position).norm() < 1e-9 * d.state.position.norm());
+  CHECK((d.state.velocity - scaled.final.state.velocity).norm() < 1e-9 * d.state.velocity.norm());
+  CHECK(relative_error(d.variables.density, 1.15 * scaled.final.variables.density) < 1e-14);
+  CHECK(relative_error(d.variables.dynamic_pressure, 1.15 * scaled.final.variables.dynamic_pressure) < 1e-14);
+  // Carried over to the next phase, until changed: the density against the model's at the
+  // altitude reached.
+  const post::ExponentialAtmosphere<> model(1.2, 7000.0, 250.0);
+  const auto model_density = [&](const auto& f) { return model(f.altitude).density; };
+  auto coast =
+      post::PhaseInput<>{.name = "coast", .engines = std::vector<post::Engine<>>{}, .end = {"time_since_event", 5.0}};
+  const auto carried = air.run({denser, coast}).final.variables;
+  CHECK(relative_error(carried.density, 1.15 * model_density(carried)) < 1e-14);
+  coast.density_multiplier = 1.0;
+  const auto reset = air.run({denser, coast}).final.variables;
+  CHECK(relative_error(reset.density, model_density(reset)) < 1e-14);
+  for (double bad : {0.0, -1.0, std::nan("")}) {
+    denser.density_multiplier = bad;
+    CHECK_THROWS_WITH_AS(air.run({denser}), doctest::Contains("is not a positive finite factor"), post::InputError);
+  }
+}
+
+TEST_CASE("a wind multiplier flies the wind model scaled") {
+  // A wind profile times 2 by the multiplier, and the profile of twice the wind: the same flight.
+  const post::Table<1> north({0.0, 1.0e5}, {10.0, 30.0}), east({0.0, 1.0e5}, {15.0, -5.0}),
+      down({0.0, 1.0e5}, {2.0, 0.0});
+  const post::Table<1> north2({0.0, 1.0e5}, {20.0, 60.0}), east2({0.0, 1.0e5}, {30.0, -10.0}),
+      down2({0.0, 1.0e5}, {4.0, 0.0});
+  using Windy =
+      post::Simulator<post::ExponentialAtmosphere<>, post::ZonalGravity<double>, post::GeographicWind<double>>;
+  const auto planet = post::planets::spherical_earth();
+  const post::LaunchSite<> site{0.3, 1.0, 1000.0, 0.5};
+  const Windy once(planet, post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0), site, planet.gravity(),
+                   post::GeographicWind<double>(north, east, down));
+  const Windy twice(planet, post::ExponentialAtmosphere<>(1.2, 7000.0, 250.0), site, planet.gravity(),
+                    post::GeographicWind<double>(north2, east2, down2));
+  auto phase = burn("time", 40.0);
+  phase.stage = winged_stage();
+  phase.pitch = post::SteeringPolynomial<>{-0.2, {-0.004, 0.0, 0.0}};
+  const auto doubled = twice.run({phase});
+  phase.wind_multiplier = 2.0;
+  const auto scaled = once.run({phase});
+  CHECK((scaled.final.state.position - doubled.final.state.position).norm() < 1e-9);
+  CHECK(relative_error(scaled.final.variables.atmosphere_speed, doubled.final.variables.atmosphere_speed) < 1e-12);
+  phase.wind_multiplier = 0.0;
+  const auto calm = once.run({phase}).final.variables;
+  CHECK(relative_error(calm.atmosphere_speed, calm.relative_speed) < 1e-14);
+  phase.wind_multiplier = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH_AS(once.run({phase}), doctest::Contains("wind multiplier is not finite"), post::InputError);
 }
 
 TEST_CASE("reaching an altitude bound ends the run there, with the reason") {

@@ -169,14 +169,14 @@ class FlightEnvironment {
     const AtmosphereState<T> air = atmosphere_(f.altitude);
     f.pressure = air.pressure;
     f.temperature = air.temperature;
-    f.density = air.density;
+    f.density = air.density * active.density_multiplier;
     const Vector3<Eci, T> v_relative = earth_relative_velocity(planet_, r, v);
-    const Vector3<Eci, T> v_air = atmosphere_velocity(r, v_relative, f.altitude);
+    const Vector3<Eci, T> v_air = atmosphere_velocity(r, v_relative, f.altitude, active.wind_multiplier);
     f.relative_speed = v_relative.norm();
     f.atmosphere_speed = std::same_as<W, NoWind<T>> ? f.relative_speed : v_air.norm();
     if (all || reads.inertial_speed) f.inertial_speed = v.norm();
     f.mach = air.speed_of_sound > T(0) ? f.atmosphere_speed / air.speed_of_sound : T(0);
-    f.dynamic_pressure = T(0.5) * air.density * f.atmosphere_speed * f.atmosphere_speed;
+    f.dynamic_pressure = T(0.5) * f.density * f.atmosphere_speed * f.atmosphere_speed;
     if (all || reads.angles) {
       const Vector3<Ecr, T> r_ecr = ecr_from_eci(planet_, t) * r;
       f.geocentric_latitude = Ellipsoid<T>::geocentric_latitude(r);
@@ -263,15 +263,15 @@ class FlightEnvironment {
     f.station_space_loss = seen.space_loss;
   }
 
-  /// The velocity relative to the air in ECI, `V_A = V_I - Omega_p x r - V_W` (seed eq. 4 and the
-  /// equation after it), from the Earth-relative velocity; the wind's north-east-down axes come
-  /// from the position (geocentric).
-  Vector3<Eci, T> atmosphere_velocity(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v_relative,
-                                      const T& altitude) const {
+  /// The velocity relative to the air in ECI, `V_A = V_I - Omega_p x r - k V_W` (seed eq. 4 and
+  /// the equation after it, the wind scaled by the phase's `k`), from the Earth-relative
+  /// velocity; the wind's north-east-down axes come from the position (geocentric).
+  Vector3<Eci, T> atmosphere_velocity(const Vector3<Eci, T>& r, const Vector3<Eci, T>& v_relative, const T& altitude,
+                                      const T& k) const {
     if constexpr (std::same_as<W, NoWind<T>>) {
       return v_relative;
     } else {
-      const Vector3<Geographic, T> w = wind_(altitude);
+      const Vector3<Geographic, T> w = wind_(altitude) * k;
       return v_relative - geographic_from_eci(r).inverse_times(w);
     }
   }

@@ -82,6 +82,8 @@ struct PhaseData {
   AttitudeAngles attitude = AttitudeAngles::inertial_euler;
   GroundConstraint constraint = GroundConstraint::none;
   T max_acceleration{};                        ///< m/s^2; <= 0: none
+  T density_multiplier = T(1);                 ///< of the atmosphere's density
+  T wind_multiplier = T(1);                    ///< of the wind's velocity
   std::optional<ThrottleInForce<T>> throttle;  ///< the throttle table, which replaces full throttle
   T impulsive_delta_v{};                       ///< m/s, the sum of the impulsive burns so far
   T payload_mass{};                            ///< kg, W_PLD / g0 (seed eq. 5), included in `stage.structure_mass`

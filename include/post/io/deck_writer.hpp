@@ -341,6 +341,8 @@ class DeckWriter {
     check(phase.constraint.has_value(), "ground constraint");
     check(phase.throttle.has_value(), "throttle table");
     check(phase.heating.has_value(), "aeroheating");
+    check(phase.density_multiplier.has_value(), "density multiplier");
+    check(phase.wind_multiplier.has_value(), "wind multiplier");
     check(!phase.interrupts.empty(), "interrupting events");
     for (const auto& reference : phase.time_references)
       check(reference.has_value(), "time reference change");

@@ -93,6 +93,14 @@ struct AerodynamicMultiplier {
   std::size_t term = 0;
 };
 
+/// The multiplier of the atmosphere's density or of the wind's velocity from a phase's start on
+/// (`PhaseInput::density_multiplier`, `wind_multiplier`): a dispersed or swept atmosphere.
+struct Air {
+  enum class Value { density, wind };
+  std::string phase;
+  Value value = Value::density;
+};
+
 /// A value of the impulsive burn at a phase's start (`ImpulsiveBurn`): its speed change (m/s),
 /// propellant (kg) or target speed (m/s), whichever form the burn has, or its pitch or yaw (rad).
 struct Impulse {
@@ -116,7 +124,7 @@ struct Engine {
 using ControlHandle = std::variant<control::SteeringCoefficient, control::SteeringTarget, control::EndValue,
                                    control::LaunchMass, control::StageStructure, control::StagePropellant,
                                    control::JettisonMass, control::Payload, control::Start, control::SteeringTableValue,
-                                   control::AerodynamicMultiplier, control::Impulse, control::Engine>;
+                                   control::AerodynamicMultiplier, control::Impulse, control::Engine, control::Air>;
 
 /// \brief A handle with the words its messages name it by ("the control CTHA").
 struct NamedHandle {
@@ -319,6 +327,10 @@ class InputHandles {
     } else if (auto* sums = model_if<CoefficientAerodynamics<S>>(*stage.aerodynamics)) {
       sums->set_multiplier(h.coefficient, h.term, value);
     }
+  }
+
+  static void set(const control::Air& h, const std::string&, const S& value, Phase& phase) {
+    (h.value == control::Air::Value::density ? phase.density_multiplier : phase.wind_multiplier) = value;
   }
 
   static void set(const control::Engine& h, const std::string& who, const S& value, Phase& phase) {

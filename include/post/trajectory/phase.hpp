@@ -111,6 +111,12 @@ struct PhaseInput {
   /// The throttle as a table of a dictionary variable (Table 9); an empty variable: none.
   std::optional<ThrottleTable<T>> throttle;
   std::optional<Aeroheating<T, Models>> heating;  ///< the heat rate model and TPS panels
+  /// Multipliers of the atmosphere's density and of the wind's velocity from the start event on
+  /// (1 until given, then carried over; the density multiplier positive): a dispersed or
+  /// swept atmosphere (study/, `control::Air`). Not a POST input. The start's air-relative
+  /// velocity (StartVelocity::atmosphere_relative) takes the wind model as given.
+  std::optional<T> density_multiplier;
+  std::optional<T> wind_multiplier;
   /// Changes of the time references `time_reference_1` to `_3` (TIMRF1-3) at the start event.
   std::array<std::optional<TimeReference<T>>, 3> time_references{};
   EndCriterion<T> end;

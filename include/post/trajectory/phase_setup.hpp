@@ -320,6 +320,21 @@ void apply_phase_input(const PhaseInput<T, Models>& input, const EndCriterion<T>
     }
     active.max_acceleration = *input.max_acceleration;
   }
+  if (input.density_multiplier) {
+    if (!(*input.density_multiplier > T(0) && isfinite(*input.density_multiplier))) {
+      std::ostringstream problem;
+      problem << "the density multiplier " << *input.density_multiplier << " is not a positive finite factor";
+      throw InputError(problem.str(), "give the factor on the atmosphere's density, 1 for the model as it is");
+    }
+    active.density_multiplier = *input.density_multiplier;
+  }
+  if (input.wind_multiplier) {
+    if (!isfinite(*input.wind_multiplier)) {
+      throw InputError("the wind multiplier is not finite",
+                       "give the factor on the wind's velocity, 1 for the model as it is, 0 for calm");
+    }
+    active.wind_multiplier = *input.wind_multiplier;
+  }
   if (input.throttle) {
     if (!input.throttle->table) {
       active.throttle.reset();
