@@ -79,6 +79,10 @@ class MeteorologicWind;
 template <Scalar T = double>
 struct VelocityLosses;
 struct NoVelocityLosses;
+// vehicle/body_rate_attitude.hpp
+template <Scalar T = double>
+struct BodyRateAttitude;
+struct NoBodyRateAttitude;
 // vehicle/model_set.hpp
 template <class... Lists>
 struct ModelSet;
@@ -179,7 +183,9 @@ struct JetEffect;
 // dynamics/
 template <Scalar T = double>
 struct LaunchSite;
-template <Scalar T = double, class Losses = NoVelocityLosses>
+template <Scalar T = double>
+struct InertialAttitude;
+template <Scalar T = double, class Losses = NoVelocityLosses, class Attitude = NoBodyRateAttitude>
 struct State3;
 template <Scalar T = double, std::size_t K = 0>
 struct State6;

@@ -9,6 +9,7 @@
 #include "post/vehicle/aerodynamic_moments.hpp"
 #include "post/vehicle/aeroheating.hpp"
 #include "post/vehicle/air_breathing_engine.hpp"
+#include "post/vehicle/body_rate_attitude.hpp"
 #include "post/vehicle/coefficient_aerodynamics.hpp"
 #include "post/vehicle/coefficient_sum.hpp"
 #include "post/vehicle/engine.hpp"

@@ -190,6 +190,12 @@ std::vector<post::PhaseInput<double, Models>> phases(Draw& d, bool in_air) {
     if (d.chance(0.1)) p.max_acceleration = d.value("max_acceleration", 5.0, 60.0, {kNaN});
     if (d.chance(0.05)) p.density_multiplier = d.value("density_multiplier", 0.5, 2.0, {0.0, -1.0, kNaN, kInf});
     if (d.chance(0.05)) p.wind_multiplier = d.value("wind_multiplier", -2.0, 2.0, {kNaN, kInf});
+    if (d.chance(0.03)) p.attitude = post::AttitudeAngles::body_rates;
+    if (d.chance(0.03)) {
+      p.body_attitude =
+          post::InertialAttitude<>{d.value("body_roll", -3.0, 3.0, {kNaN}), d.value("body_yaw", -3.0, 3.0, {kInf}),
+                                   d.value("body_pitch", -3.0, 3.0, {})};
+    }
     if (d.chance(0.05)) {
       post::ImpulsiveBurn<> burn{.specific_impulse = d.value("impulse_isp", 0.0, 450.0, {-1.0, kNaN}),
                                  .pitch = d.value("impulse_pitch", -1.5, 1.5, {kInf}),

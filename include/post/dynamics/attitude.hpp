@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// \brief The attitude the steering channels' three angles set, by the angle set a phase names
-/// (seed, "Steering"): inertial or relative Euler angles, or aerodynamic angles.
+/// (seed, "Steering"): inertial or relative Euler angles, or aerodynamic angles; or the body
+/// rates the channels give instead (POST's first guidance type).
 
 #include "post/core/error.hpp"
 #include "post/core/euler.hpp"
@@ -10,6 +11,7 @@
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
 #include "post/dynamics/attitude_frames.hpp"
+#include "post/fwd.hpp"
 #include "post/vehicle/steering.hpp"
 
 namespace post {
@@ -27,13 +29,29 @@ enum class AttitudeAngles {
   /// z_wind in the vertical plane through it (pointing down) at zero bank.
   aerodynamic,
   inertial_aerodynamic,  ///< the same angles from the inertial velocity
+  /// The channels give the body rates (rad/s, body axes, relative to inertial space): roll p
+  /// about x_B, yaw r about z_B, pitch q about y_B; the attitude is the quaternion the state
+  /// integrates (seed eq. 19, vehicle/body_rate_attitude.hpp), which the model set must list
+  /// (`IntegratedOutputs<BodyRateAttitude>`). It starts from `PhaseInput::body_attitude`, else
+  /// from the attitude in force at the phase's start event. 3DOF only.
+  body_rates,
+};
+
+/// \brief An attitude as inertial Euler angles from the launch frame (rad), as
+/// `AttitudeAngles::inertial_euler` reads them: C_body_launch = R2(pitch) R3(yaw) R1(roll).
+template <Scalar T>
+struct InertialAttitude {
+  T roll{};
+  T yaw{};
+  T pitch{};
 };
 
 /// \brief `C_body_eci` from the channels' angles (rad) as `angles` says: inertial Euler angles
 /// from the launch frame `C_launch_eci`, relative Euler angles from the geographic axes at `r`,
 /// the same with the yaw from the inertial velocity's azimuth,
 /// or bank, sideslip and angle of attack from the wind axes of the velocity relative to the air
-/// (`v_air`) or of the inertial velocity `v` (all ECI).
+/// (`v_air`) or of the inertial velocity `v` (all ECI). Body rates set no attitude by themselves:
+/// an `InputError` (the dynamics integrate theirs).
 template <Scalar T>
 [[gnu::always_inline]] inline Rotation<Body, Eci, T> steered_attitude(
     AttitudeAngles angles, const T& roll, const T& yaw, const T& pitch, const Rotation<Launch, Eci, T>& C_launch_eci,
@@ -56,6 +74,9 @@ template <Scalar T>
       return body_from_eci(roll, T(-yaw), pitch, wind_from_eci(v_air, r));
     case AttitudeAngles::inertial_aerodynamic:
       return body_from_eci(roll, T(-yaw), pitch, wind_from_eci(v, r));
+    case AttitudeAngles::body_rates:
+      throw InputError("body rates give the attitude's rate, not an attitude",
+                       "command angles here (inertial or relative Euler, aerodynamic); body rates steer 3DOF phases");
   }
   throw InputError("unknown attitude angles", "use one of AttitudeAngles");
 }

@@ -87,6 +87,11 @@ struct RigidBodyStart {
               << " rad/s) are not finite";
       throw InputError(problem.str(), "give finite angles in rad and rates in rad/s");
     }
+    if (angles == AttitudeAngles::body_rates) {
+      throw InputError("the rigid body's start gives its attitude as body rates, which set no attitude",
+                       "give the start attitude as inertial or relative Euler or aerodynamic angles, and the "
+                       "rates as body_rates");
+    }
     const bool angle_rates = !(roll_rate == T(0) && yaw_rate == T(0) && pitch_rate == T(0));
     if (rates == StartRates::angle_rates) {
       if (!(body_rates.x() == T(0) && body_rates.y() == T(0) && body_rates.z() == T(0))) {
@@ -200,8 +205,8 @@ class RigidBody6 {
 
   /// \brief Throws `InputError` for a phase whose stage gives no mass properties, that steers by
   /// generalized acceleration (whose equations solve for the attitude the forces need, which an
-  /// autopilot cannot follow), or that lacks a constant-thrust rocket the flight control gimbals;
-  /// the phase engine checks each phase's data with it.
+  /// autopilot cannot follow) or by body rates (the body's own), or that lacks a constant-thrust rocket the flight
+  /// control gimbals; the phase engine checks each phase's data with it.
   void check_phase(const Data& active) const {
     if constexpr (kGimbals) {
       for (std::size_t e = 0; e < active.gimbal_point.size(); ++e) {  // the 15 engines a phase may have
@@ -223,6 +228,10 @@ class RigidBody6 {
     if (active.acceleration_steering) {
       throw InputError("the phase steers by generalized acceleration, which the 6DOF autopilot does not track",
                        "command the attitude with steering laws (polynomial, table, feedback, ...)");
+    }
+    if (active.attitude == AttitudeAngles::body_rates) {
+      throw InputError("the phase steers by body rates, which are the rigid body's own states (6DOF)",
+                       "command attitude angles for the autopilot to track (inertial or relative Euler, aerodynamic)");
     }
   }
 
@@ -305,13 +314,9 @@ class RigidBody6 {
     const Quaternion<Body, Eci, T> q = unit(x.attitude);
     const Rotation<Body, Eci, T> C_body_eci = q.to_rotation();
     if (Full) {
-      const EulerAngles<T> euler =
-          euler_from_rotation<RollYawPitch>(C_body_eci * environment_.launch_frame().inverse());
-      known.roll = euler.first;
-      known.yaw = euler.second;
-      known.pitch = euler.third;
+      inertial_euler_variables(C_body_eci, environment_.launch_frame(), known);
       environment_.pointing_variables(active, t, x.position, C_body_eci, known);
-      relative_euler_variables(C_body_eci, x.position, known);
+      attitude_variables(C_body_eci, x.position, known);
       mass_property_variables(mass, known);
     }
     rate_variables(active, x, C_body_eci, known);

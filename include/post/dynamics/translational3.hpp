@@ -16,6 +16,7 @@
 
 #include "post/core/error.hpp"
 #include "post/core/frames.hpp"
+#include "post/core/quaternion.hpp"
 #include "post/core/rotation.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
@@ -57,7 +58,8 @@ requires GravityModel<G, typename A::scalar> && GuidanceLaw<Guide, typename A::s
 class Translational3 {
  public:
   using scalar = typename A::scalar;
-  using State = State3<scalar, typename Models::template losses<scalar>>;
+  using State =
+      State3<scalar, typename Models::template losses<scalar>, typename Models::template attitude_state<scalar>>;
   using models = Models;
   using Data = PhaseData<scalar, Models>;
   using Environment = FlightEnvironment<scalar, A, G, W>;
@@ -107,6 +109,32 @@ class Translational3 {
   /// \brief `x`: an event changes nothing of the 3DOF state beyond what the phases give.
   const State& at_event(const State& x) const { return x; }
 
+  /// \brief Throws `InputError` for a phase that steers by body rates in a model set that does not
+  /// integrate the attitude, or together with user guidance or generalized acceleration steering
+  /// (which command angles); the phase engine checks each phase's data with it.
+  void check_phase(const Data& active) const {
+    if (active.attitude != AttitudeAngles::body_rates) return;
+    if (!Models::has_body_rate_attitude) {
+      throw InputError("the phase steers by body rates, but the simulator's model set does not integrate the attitude",
+                       "list IntegratedOutputs<BodyRateAttitude> in the model set (vehicle/model_set.hpp)");
+    }
+    if (active.guidance_mode != 0 || active.acceleration_steering) {
+      throw InputError(
+          "the phase steers by body rates, and " +
+              std::string(active.guidance_mode != 0 ? "user guidance" : "generalized acceleration steering") +
+              " would command its attitude angles",
+          "steer the phase by attitude angles, or turn the guidance or acceleration steering off");
+    }
+  }
+
+  /// \brief `x` with the attitude of a phase that steers by body rates set to `C_body_eci` (the
+  /// phase engine starts it at the phase's start event).
+  State with_attitude(State x, const Rotation<Body, Eci, scalar>& C_body_eci) const
+      requires(Models::has_body_rate_attitude) {
+    x.attitude.coefficients = Quaternion<Body, Eci, scalar>::from_rotation(C_body_eci).coefficients();
+    return x;
+  }
+
   /// \brief The right-hand side at time `t` (s) and state `x` under `active`; fills the whole
   /// dictionary when `out` is given. Allocates nothing.
   State derivative(const Data& active, const scalar& t, const State& x, FlightVariables<scalar>* out = nullptr) const {
@@ -135,6 +163,7 @@ class Translational3 {
 
   static constexpr bool kFeedback = Models::template has_steering_law<SteeringFeedback<T>, T>;
   static constexpr bool kHeating = Models::template has_heating<T>;
+  static constexpr bool kBodyRates = Models::has_body_rate_attitude;
 
   /// The right-hand side, filling into `known` what it computes: the whole dictionary when
   /// `Full`, else what the models need and the throttle.
@@ -198,18 +227,27 @@ class Translational3 {
   template <bool Full>
   State forces(const Data& active, const T& t, const State& x, const Vector3<Eci, T>& v_air, const Angles& angles,
                const std::optional<T>& throttle_given, FlightVariables<T>& known) const {
-    const auto& [roll, yaw, pitch] = angles;
-    const Rotation<Body, Eci, T> C_body_eci =
-        steered_attitude(active.attitude, roll, yaw, pitch, environment_.launch_frame(), x.position, x.velocity, v_air);
-    known.pitch = pitch;
-    known.yaw = yaw;
-    known.roll = roll;
+    const bool by_rates = kBodyRates && active.attitude == AttitudeAngles::body_rates;
+    const Rotation<Body, Eci, T> C_body_eci = attitude(active, angles, x, v_air);
+    if (by_rates) {
+      inertial_euler_variables(C_body_eci, environment_.launch_frame(), known);
+    } else {
+      known.roll = angles[0];
+      known.yaw = angles[1];
+      known.pitch = angles[2];
+    }
     if (Full) environment_.pointing_variables(active, t, x.position, C_body_eci, known);
     const TranslationalRates<T> rates =
         assemble_forces(environment_, active, x, v_air, C_body_eci, throttle_given, known, Full);
-    if (Full) steered_rotation_variables(active.stage, x.mass, C_body_eci, x.position, known);
+    if (Full) {
+      steered_rotation_variables(active.stage, x.mass, C_body_eci, x.position,
+                                 by_rates ? std::optional(body_rates(angles)) : std::nullopt, known);
+    }
     const bool heats = kHeating && active.heats;
     State derivative{x.velocity, rates.acceleration, -rates.mass_flow};
+    if constexpr (kBodyRates) {
+      if (by_rates) derivative.attitude.coefficients = x.attitude.q_body_eci().derivative(body_rates(angles));
+    }
     if (heats) {
       derivative.heat_load = known.heat_rate;
       derivative.heating_indicator = active.heating.indicator_rate(known);
@@ -228,6 +266,21 @@ class Translational3 {
     }
     return derivative;
   }
+
+  /// The attitude: that of the channels' angles in the phase's angle set, or when the phase steers
+  /// by body rates the state's quaternion.
+  [[gnu::always_inline]] Rotation<Body, Eci, T> attitude(const Data& active, const Angles& angles, const State& x,
+                                                         const Vector3<Eci, T>& v_air) const {
+    if constexpr (kBodyRates) {
+      if (active.attitude == AttitudeAngles::body_rates) return x.attitude.q_body_eci().to_rotation();
+    }
+    const auto& [roll, yaw, pitch] = angles;
+    return steered_attitude(active.attitude, roll, yaw, pitch, environment_.launch_frame(), x.position, x.velocity,
+                            v_air);
+  }
+
+  /// The body rates (p, q, r) the channels' values (roll, yaw, pitch) give.
+  static Vector3<Body, T> body_rates(const Angles& channels) { return {channels[0], channels[2], channels[1]}; }
 
   /// `sensed_acceleration_rate` where the phase computes it, else NaN.
   T load_rate(const Data& active, const T& t, const State& x, const State& f, const Angles& angles,

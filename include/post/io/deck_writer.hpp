@@ -343,6 +343,7 @@ class DeckWriter {
     check(phase.heating.has_value(), "aeroheating");
     check(phase.density_multiplier.has_value(), "density multiplier");
     check(phase.wind_multiplier.has_value(), "wind multiplier");
+    check(phase.body_attitude.has_value(), "body attitude");
     check(!phase.interrupts.empty(), "interrupting events");
     for (const auto& reference : phase.time_references)
       check(reference.has_value(), "time reference change");

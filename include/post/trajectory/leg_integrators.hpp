@@ -15,6 +15,7 @@
 #include "post/core/frames.hpp"
 #include "post/core/scalar.hpp"
 #include "post/core/vector.hpp"
+#include "post/dynamics/attitude.hpp"
 #include "post/integrate/adams.hpp"
 #include "post/integrate/adaptive_runge_kutta.hpp"
 #include "post/integrate/encke.hpp"
@@ -65,6 +66,18 @@ void require_no_heating(const Data& active, const char* method) {
   if (active.heats) {
     throw InputError(std::string(method) + " integrates only the motion, and the phase computes a heat load",
                      "give the phase NoHeating, or a Runge-Kutta or Adams integrator");
+  }
+}
+
+/// Throws `InputError` when the phase steers by body rates: `method` moves only the position and
+/// velocity, not the attitude the state integrates.
+template <class Data>
+void require_no_body_rates(const Data& active, const char* method) {
+  if (active.attitude == AttitudeAngles::body_rates) {
+    throw InputError(std::string(method) +
+                         " moves only the position and velocity, and the phase steers by body "
+                         "rates, whose attitude the state integrates",
+                     "give the phase a Runge-Kutta or Adams integrator");
   }
 }
 
@@ -142,6 +155,7 @@ LegEnd fly_leg(Leg& leg, const EnckeIntegration<Method>& choice, const T&) {
                      "give the phase no engines, or another integrator");
   }
   detail::require_no_heating(leg.active, "Encke's method");
+  detail::require_no_body_rates(leg.active, "Encke's method");
   detail::require_no_drag_split(leg.active, leg.x);
   if (!(choice.step > 0.0) || !(choice.true_anomaly_step >= 0.0)) {
     throw InputError("Encke's method needs a positive step (s) and a non-negative true-anomaly step (rad)",
@@ -178,6 +192,7 @@ LegEnd fly_leg(Leg& leg, const LaplaceIntegration& choice, const T&) {
                      "give LaplaceIntegration a step > 0");
   }
   detail::require_no_heating(leg.active, "Laplace's method");
+  detail::require_no_body_rates(leg.active, "Laplace's method");
   const T mu = leg.dynamics.planet().gravitational_parameter;
   const auto rhs = leg.derivative();
   const auto advance = [&](const T& t, const State& x, const T& h) {

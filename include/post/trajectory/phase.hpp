@@ -74,9 +74,12 @@ struct PhaseInput {
   Staging staging = Staging::replace;                                       ///< how the new stage sets the mass
   std::optional<std::vector<typename Models::template engine<T>>> engines;  ///< new engines for the current stage
   std::optional<AttitudeAngles> attitude;                                   ///< which angles the channels set
-  std::optional<Law> pitch;                                                 ///< pitch angle, or angle of attack, rad
-  std::optional<Law> yaw;                                                   ///< yaw angle, or sideslip, rad
-  std::optional<Law> roll;                                                  ///< roll angle, or bank, rad
+  std::optional<Law> pitch;  ///< pitch angle or angle of attack, rad; or the body pitch rate q, rad/s
+  std::optional<Law> yaw;    ///< yaw angle or sideslip, rad; or the body yaw rate r, rad/s
+  std::optional<Law> roll;   ///< roll angle or bank, rad; or the body roll rate p, rad/s
+  /// The attitude a phase that steers by body rates starts from (`AttitudeAngles::body_rates`);
+  /// without it, the attitude in force at the start event (required in the first phase).
+  std::optional<InertialAttitude<T>> body_attitude;
   /// Generalized acceleration steering: the channels' laws give Newton's starting guess; an
   /// empty system returns to the laws.
   std::optional<AccelerationSteering<T>> acceleration_steering;

@@ -7,6 +7,7 @@
 /// Both sides of every event are recorded, and a run restarts from any phase to the last bit.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -19,6 +20,8 @@
 
 #include "post/core/error.hpp"
 #include "post/core/one_of.hpp"
+#include "post/core/quaternion.hpp"
+#include "post/core/rotation.hpp"
 #include "post/core/scalar.hpp"
 #include "post/dynamics/concepts.hpp"
 #include "post/dynamics/launch_site.hpp"
@@ -30,6 +33,7 @@
 #include "post/trajectory/simulation_options.hpp"
 #include "post/trajectory/simulation_result.hpp"
 #include "post/vehicle/flight_variables.hpp"
+#include "post/vehicle/steering.hpp"
 #include "post/vehicle/velocity_losses.hpp"
 
 namespace post {
@@ -130,6 +134,8 @@ class PhaseEngine {
   };
 
   void apply(const Phase& input, const EndCriterion<T>& end, Run& run, bool first) const;
+  void start_body_rates(const Phase& input, bool first, bool was_by_rates, const FlightVariables<T>& previous,
+                        Run& run) const;
   /// The stage's propellant is gone at `run`'s point (to within the event tolerance): the mass
   /// becomes the structure's and the engines stop.
   static void deplete(Run& run) {
@@ -260,6 +266,7 @@ void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& 
   const FlightVariables<T> previous = first ? FlightVariables<T>{} : variables(run.active, run.t, run.x);
   const Vector3<Eci, T> velocity_before = run.x.velocity;
   const T impulses_before = run.active.impulsive_delta_v;
+  const bool was_by_rates = !first && run.active.attitude == AttitudeAngles::body_rates;
   apply_phase_input(input, end, run.active, run.leg, run.t, run.x, first, previous.propellant_consumed,
                     D::steers_attitude, D::has_guidance);
   if constexpr (requires { run.x.losses.ideal_velocity; }) {
@@ -270,12 +277,62 @@ void PhaseEngine<D>::apply(const Phase& input, const EndCriterion<T>& end, Run& 
   }
   run.x = dynamics_.at_event(run.x);
   if constexpr (requires { dynamics_.check_phase(run.active); }) dynamics_.check_phase(run.active);
+  start_body_rates(input, first, was_by_rates, previous, run);
   if constexpr (D::steers_attitude) {
     FlightVariables<T> start;
     dynamics_.variables_before_attitude(run.active, run.t, run.x, start);
-    resolve_steering(input, end, run.active, start, {previous.roll, previous.yaw, previous.pitch});
+    // Laws carry on from the angles at the event; body rates from those of a body-rate phase
+    // before, else from rest.
+    std::array<T, 3> carried{previous.roll, previous.yaw, previous.pitch};
+    if (run.active.attitude == AttitudeAngles::body_rates) {
+      carried = was_by_rates
+                    ? std::array<T, 3>{previous.body_roll_rate, previous.body_yaw_rate, previous.body_pitch_rate}
+                    : std::array<T, 3>{};
+    }
+    resolve_steering(input, end, run.active, start, carried);
   }
   run.active.reads = dictionary_reads(run.active, D::has_guidance && run.active.guidance_mode != 0);
+}
+
+/// Starts the attitude quaternion of a phase that steers by body rates (its data in `run`): from
+/// the input's `body_attitude`, else, unless the phase before steered by body rates too, from the
+/// attitude in force at the event (`previous`, the variables before it). The first phase has no
+/// attitude before it and must give one.
+template <Dynamics D>
+void PhaseEngine<D>::start_body_rates(const Phase& input, bool first, bool was_by_rates,
+                                      const FlightVariables<T>& previous, Run& run) const {
+  using std::isfinite;
+  const bool by_rates = run.active.attitude == AttitudeAngles::body_rates;
+  if (input.body_attitude && !by_rates) {
+    throw InputError("the phase gives a body attitude, but it does not steer by body rates",
+                     "give body_attitude only to a 3DOF phase that steers by body rates "
+                     "(attitude = AttitudeAngles::body_rates)");
+  }
+  if (!by_rates || (was_by_rates && !input.body_attitude)) return;
+  if constexpr (requires(const Rotation<Body, Eci, T>& C) { dynamics_.with_attitude(run.x, C); }) {
+    Rotation<Body, Eci, T> C_body_eci;
+    if (const auto& given = input.body_attitude) {
+      if (!(isfinite(given->roll) && isfinite(given->yaw) && isfinite(given->pitch))) {
+        std::ostringstream problem;
+        problem << "the body attitude (roll " << given->roll << ", yaw " << given->yaw << ", pitch " << given->pitch
+                << " rad) is not finite";
+        throw InputError(problem.str(), "give finite inertial Euler angles from the launch frame, rad");
+      }
+      C_body_eci = body_from_eci(given->roll, given->yaw, given->pitch, dynamics_.environment().launch_frame());
+    } else if (first) {
+      throw InputError("the first phase steers by body rates and gives no attitude to start from",
+                       "give the phase its body_attitude (inertial Euler angles from the launch frame)");
+    } else {
+      C_body_eci = Quaternion<Body, Eci, T>(previous.quaternion_0, previous.quaternion_1, previous.quaternion_2,
+                                            previous.quaternion_3)
+                       .to_rotation();
+    }
+    run.x = dynamics_.with_attitude(run.x, C_body_eci);
+  } else {
+    throw InputError(
+        "the phase steers by body rates, but these dynamics do not integrate an attitude from them",
+        "steer by body rates in a 3DOF simulator whose model set lists IntegratedOutputs<BodyRateAttitude>");
+  }
 }
 
 /// Flies phases `k` on from `run` (the data of phase k - 1 in force at its end).

@@ -173,7 +173,7 @@ struct VelocityLossVariables {
 
 /// \brief The rotation of the body (6DOF, dynamics/rigid_body6.hpp): its rates, the relative
 /// Euler angles, the moment coefficients and moments, the mass properties and the autopilot's
-/// attitude error. 3DOF fills the relative Euler angles from its steered attitude and, where its
+/// attitude error. 3DOF fills the relative Euler angles and the quaternion from its attitude and, where its
 /// stage gives them, the mass properties and the moment coefficients; its rates, moments and
 /// attitude error are NaN.
 template <Scalar T>
@@ -190,6 +190,10 @@ struct RotationVariables {
                            (T, relative_yaw),                       // rad, 3-2-1 from north-east-down
                            (T, relative_pitch),                     // rad
                            (T, relative_roll),                      // rad
+                           (T, quaternion_0),                       // -, q_body_eci (seed eq. 19), scalar part
+                           (T, quaternion_1),                       // -
+                           (T, quaternion_2),                       // -
+                           (T, quaternion_3),                       // -
                            (T, roll_moment_coefficient),            // -, C_l about the reference point
                            (T, pitch_moment_coefficient),           // -, C_m
                            (T, yaw_moment_coefficient),             // -, C_n
@@ -257,7 +261,7 @@ struct FlightVariableInfo {
 
 /// \brief The dictionary, in the order of the fields.
 template <Scalar T = double>
-inline constexpr std::array<FlightVariableInfo<T>, 140> kFlightVariableInfo{{
+inline constexpr std::array<FlightVariableInfo<T>, 144> kFlightVariableInfo{{
     {"time", "TIME", "trajectory time", Dimension::time, &FlightVariables<T>::time},
     {"time_since_event", "TDURP", "time since the event that started the phase", Dimension::time,
      &FlightVariables<T>::time_since_event},
@@ -457,6 +461,14 @@ inline constexpr std::array<FlightVariableInfo<T>, 140> kFlightVariableInfo{{
      &FlightVariables<T>::relative_yaw, false},
     {"relative_pitch", "PITR", "relative Euler pitch", Dimension::angle, &FlightVariables<T>::relative_pitch, false},
     {"relative_roll", "ROLR", "relative Euler roll", Dimension::angle, &FlightVariables<T>::relative_roll, false},
+    {"quaternion_0", "", "attitude quaternion from ECI to the body axes, scalar part (q0 >= 0)",
+     Dimension::dimensionless, &FlightVariables<T>::quaternion_0, false},
+    {"quaternion_1", "", "attitude quaternion, x_ECI part", Dimension::dimensionless, &FlightVariables<T>::quaternion_1,
+     false},
+    {"quaternion_2", "", "attitude quaternion, y_ECI part", Dimension::dimensionless, &FlightVariables<T>::quaternion_2,
+     false},
+    {"quaternion_3", "", "attitude quaternion, z_ECI part", Dimension::dimensionless, &FlightVariables<T>::quaternion_3,
+     false},
     {"roll_moment_coefficient", "", "rolling-moment coefficient about the reference point", Dimension::dimensionless,
      &FlightVariables<T>::roll_moment_coefficient, false},
     {"pitch_moment_coefficient", "", "pitching-moment coefficient", Dimension::dimensionless,

@@ -39,6 +39,7 @@
 #include "post/integrate/rk4.hpp"
 #include "post/vehicle/acceleration_steering.hpp"
 #include "post/vehicle/air_breathing_engine.hpp"
+#include "post/vehicle/body_rate_attitude.hpp"
 #include "post/vehicle/coefficient_aerodynamics.hpp"
 #include "post/vehicle/heat_rate.hpp"
 #include "post/vehicle/lift_drag_aerodynamics.hpp"
@@ -107,13 +108,16 @@ struct Integrators {
   using one_of = OneOf<Choices...>;
 };
 
-/// \brief The auxiliary outputs the state integrates, each at a cost every step, so none unless
-/// listed (POST's NPC(25) for the velocity losses): `VelocityLosses`.
+/// \brief What a 3DOF state integrates besides the motion, each at a cost every step, so none
+/// unless listed: `VelocityLosses` (POST's NPC(25)), and `BodyRateAttitude`, the attitude
+/// quaternion that phases steering by body rates integrate (seed eq. 19).
 template <template <Scalar> class... Integrals>
 struct IntegratedOutputs {
   using kind = detail::integrated_outputs_kind;
   template <Scalar T>
   static constexpr bool velocity_losses = (std::same_as<Integrals<T>, VelocityLosses<T>> || ...);
+  template <Scalar T>
+  static constexpr bool body_rate_attitude = (std::same_as<Integrals<T>, BodyRateAttitude<T>> || ...);
 };
 
 using AllEngines = Engines<RocketEngine, Turbojet, Ramjet>;
@@ -199,6 +203,11 @@ struct ModelSet {
   /// What a 3DOF state carries of the velocity losses.
   template <Scalar T>
   using losses = std::conditional_t<has_velocity_losses, VelocityLosses<T>, NoVelocityLosses>;
+  /// True when phases may steer by body rates (`AttitudeAngles::body_rates`).
+  static constexpr bool has_body_rate_attitude = integrated_outputs::template body_rate_attitude<double>;
+  /// What a 3DOF state carries of the attitude.
+  template <Scalar T>
+  using attitude_state = std::conditional_t<has_body_rate_attitude, BodyRateAttitude<T>, NoBodyRateAttitude>;
 };
 
 }  // namespace post
