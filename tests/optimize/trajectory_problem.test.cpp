@@ -6,6 +6,8 @@
 
 #include <post/optimize.hpp>
 #include <post/planet/no_atmosphere.hpp>
+#include <post/planet/point_mass_gravity.hpp>
+#include <post/planet/presets.hpp>
 
 #include <cmath>
 #include <string>
@@ -22,9 +24,10 @@ namespace {
 using namespace ascent_optimization;
 
 /// The same problem with every perturbed run flown from the start.
+template <class AnyProblem>
 struct FullReruns {
-  const Problem& problem;
-  using Nominal = Problem::Nominal;
+  const AnyProblem& problem;
+  using Nominal = typename AnyProblem::Nominal;
   std::size_t control_count() const { return problem.control_count(); }
   std::string control_name(std::size_t j) const { return problem.control_name(j); }
   Eigen::VectorXd initial() const { return problem.initial(); }
@@ -38,6 +41,18 @@ struct FullReruns {
   }
 };
 
+/// Checks that `problem`'s restarted perturbed runs give the full reruns' gradient and Jacobian
+/// at its initial controls to the bit; returns the restarted sensitivities.
+template <class AnyProblem>
+post::Sensitivities restarts_match_full_reruns(const AnyProblem& problem, const typename AnyProblem::Nominal& nominal) {
+  const Eigen::VectorXd u = problem.initial();
+  const auto restarted = post::sensitivities(problem, nominal, u, problem.perturbations(), 1);
+  const auto full = post::sensitivities(FullReruns{problem}, nominal, u, problem.perturbations(), 1);
+  CHECK(restarted.gradient == full.gradient);
+  CHECK(restarted.jacobian == full.jacobian);
+  return restarted;
+}
+
 }  // namespace
 
 TEST_CASE("restarted perturbed runs give the full-rerun gradient to the last bit, on any number of threads") {
@@ -45,10 +60,7 @@ TEST_CASE("restarted perturbed runs give the full-rerun gradient to the last bit
   const Problem problem(simulator, phases(), formulation());
   const Eigen::VectorXd u = problem.initial();
   const auto nominal = problem.evaluate(u);
-  const auto restarted = post::sensitivities(problem, nominal, u, problem.perturbations(), 1);
-  const auto full = post::sensitivities(FullReruns{problem}, nominal, u, problem.perturbations(), 1);
-  CHECK(restarted.gradient == full.gradient);
-  CHECK(restarted.jacobian == full.jacobian);
+  const auto restarted = restarts_match_full_reruns(problem, nominal);
   const auto two_threads = post::sensitivities(problem, nominal, u, problem.perturbations(), 2);
   CHECK(two_threads.gradient == restarted.gradient);
   CHECK(two_threads.jacobian == restarted.jacobian);
@@ -56,6 +68,49 @@ TEST_CASE("restarted perturbed runs give the full-rerun gradient to the last bit
   CHECK(problem.entry_phase(0) == 1);
   CHECK(problem.entry_phase(7) == 9);
   CHECK(problem.entry_phase(8) == 0);
+}
+
+TEST_CASE("a steering-table value in time restarts its perturbed runs where it starts to act, to the bit") {
+  const auto earth = post::planets::spherical_earth();
+  const post::test::PointMassVacuumSimulator simulator(earth, post::NoAtmosphere<>(),
+                                                       post::LaunchSite<>{0.3, 1.0, 2.0e5, 0.5, 7000.0, 0.0, 1.0},
+                                                       post::PointMassGravity<>(earth.gravitational_parameter));
+  // Nine pitch values 20 s apart, interpolated linearly in time across four burns of 40 s.
+  std::vector<double> times, pitch;
+  for (int i = 0; i <= 8; ++i) {
+    times.push_back(20.0 * i);
+    pitch.push_back(-0.1 - 0.01 * i);
+  }
+  std::vector<post::PhaseInput<>> phases{
+      {.name = "first",
+       .stage = post::Stage<>{1.0e4, 4.0e4, {post::RocketEngine<>{1.0e6, 300.0, 0.0}}, std::nullopt},
+       .pitch = post::SteeringTable<>{post::Table<1>(times, pitch), "time"},
+       .step = 1.0,
+       .end = {"time", 40.0}},
+      {.name = "second", .end = {"time", 80.0}},
+      {.name = "third", .end = {"time", 120.0}},
+      {.name = "fourth", .end = {"time", 160.0}}};
+  post::SearchFormulation formulation;
+  for (std::size_t i = 0; i < pitch.size(); ++i) {
+    formulation.controls.push_back({"pitch " + std::to_string(i),
+                                    post::control::SteeringTableValue{"first", post::SteeringChannel::pitch, i},
+                                    pitch[i], 1e-4});
+  }
+  formulation.targets = {{.variable = "altitude", .value = 3.0e5, .tolerance = 100.0}};
+  formulation.objective = post::Objective{.variable = "inertial_speed", .sense = post::Objective::Sense::maximize};
+  const post::TrajectoryProblem problem(simulator, phases, formulation);
+  const auto nominal = problem.evaluate(problem.initial());
+  restarts_match_full_reruns(problem, nominal);
+  // Value i acts from the breakpoint before it, 20 (i - 1) s; a phase is done with it when its
+  // last step (RK4 steps of 1 s landing on the phase's end) ends before then. The first two
+  // values also shape the table's start.
+  const std::size_t expected[] = {0, 0, 0, 0, 1, 1, 2, 2, 3};
+  for (std::size_t j = 0; j < pitch.size(); ++j) {
+    CAPTURE(j);
+    CHECK(problem.entry_phase(j) == 0);
+    CHECK(problem.restart_phase(nominal.result, j) == expected[j]);
+  }
+  CHECK(nominal.result.phase_reach == std::vector<double>{40.0, 80.0, 120.0, 160.0});
 }
 
 TEST_CASE("symmetric differences are second-order accurate, forward differences first-order") {

@@ -2,14 +2,16 @@
 /// \file
 /// \brief A trajectory as an `OptimizationModel` (seed, "Targeting and Optimization Input
 /// (SEARCH)"): controls are handles onto the phase data, dependent variables and the objective
-/// are dictionary variables at events, and a perturbed run restarts from the cached start of the
-/// phase its control first acts in.
+/// are dictionary or special variables at events, and a perturbed run restarts from the cached
+/// start of the phase its control first acts in.
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -86,6 +88,17 @@ struct Objective {
   double weight = 1.0;
 };
 
+/// \brief A special variable (POST's): a name and a function of a run's sample (the dictionary
+/// and the integrated state at an event point, or along a path) that targets, path constraints
+/// and the objective read by its name as they read a dictionary variable. It is called on the
+/// recorded samples after each run, never while integrating, so perturbed runs still restart
+/// where their control acts. `Sample` is the simulator's (`Simulator::Sample`).
+template <class Sample>
+struct SpecialVariable {
+  std::string name;
+  std::function<double(const Sample&)> value;
+};
+
 /// \brief The whole formulation, POST's $SEARCH block.
 struct SearchFormulation {
   std::vector<Control> controls;
@@ -101,6 +114,8 @@ class TrajectoryProblem {
  public:
   using Phase = typename Simulator::Phase;
   using Result = typename Simulator::Result;
+  using Sample = typename Result::Sample;
+  using Special = SpecialVariable<Sample>;
 
   struct Nominal {
     Evaluation evaluation;
@@ -109,15 +124,19 @@ class TrajectoryProblem {
 
   /// A problem refers to its simulator, which must outlive it: a temporary one does not compile.
   TrajectoryProblem(Simulator&& simulator, std::vector<Phase> phases, SearchFormulation formulation,
-                    SimulationOptions options = {}) = delete;
+                    SimulationOptions options = {}, std::vector<Special> specials = {}) = delete;
+  /// The targets and the objective name dictionary variables or the `specials`.
   TrajectoryProblem(const Simulator& simulator, std::vector<Phase> phases, SearchFormulation formulation,
-                    SimulationOptions options = {})
+                    SimulationOptions options = {}, std::vector<Special> specials = {})
       : simulator_(simulator),
         phases_(std::move(phases)),
         formulation_(std::move(formulation)),
         handles_(phases_, named_handles(formulation_)),
-        options_(options) {
+        options_(options),
+        specials_(std::move(specials)) {
     if (formulation_.controls.empty()) throw InputError("the search has no controls", "give at least one control");
+    for (std::size_t i = 0; i < specials_.size(); ++i)
+      validate_special(i);
     for (const Control& c : formulation_.controls) {
       if (!(c.perturbation != 0.0) || !std::isfinite(c.perturbation) || !std::isfinite(c.initial) || !(c.unit > 0.0) ||
           (c.scale && !(*c.scale > 0.0))) {
@@ -190,12 +209,24 @@ class TrajectoryProblem {
   }
 
   /// The run at `u`, which differs from the nominal's controls in control `j` only: it restarts
-  /// from the nominal's start of the phase where `j` first acts, and its objective and dependent
-  /// variables equal a full run's to the bit.
+  /// from the nominal's start of phase `restart_phase(nominal.result, j)`, and its objective and
+  /// dependent variables equal a full run's to the bit.
   Evaluation evaluate_perturbed(const Nominal& nominal, const Eigen::VectorXd& u, std::size_t j) const {
     return read(fly(u, [&](const Simulator& s) {
-      return s.rerun_from(nominal.result, entry_phase(j), apply(u), perturbed_options_);
+      return s.rerun_from(nominal.result, restart_phase(nominal.result, j), apply(u), perturbed_options_);
     }));
+  }
+
+  /// The phase a run that changes control `j` only restarts at from `nominal`: its entry phase,
+  /// or for a value of a steering table in time the first phase after those that were done
+  /// evaluating before the value acts (`InputHandles::acts_from`, `SimulationResult::phase_reach`).
+  std::size_t restart_phase(const Result& nominal, std::size_t j) const {
+    std::size_t k = entry_phase(j);
+    const std::optional<double> from = handles_.acts_from(j, phases_);
+    if (!from) return k;
+    while (k + 1 < nominal.phase_starts.size() && nominal.phase_reach[k] < *from)
+      ++k;
+    return k;
   }
 
   /// The start with the `control::Start` controls of `u` applied.
@@ -221,6 +252,7 @@ class TrajectoryProblem {
     /// A path constraint's phases (first, last) and whether it takes the maximum.
     std::optional<std::pair<std::size_t, std::size_t>> span;
     bool maximum = false;
+    std::optional<std::size_t> special;  ///< a special variable instead of `field`
   };
 
   /// Throws `DomainError` naming `what` when `result` stopped before its end.
@@ -236,26 +268,33 @@ class TrajectoryProblem {
   /// dictionary); not for path constraints.
   template <class AnyResult, class Field>
   auto read_at(const AnyResult& result, Field field, const Reader& r, const std::string& what) const {
+    return sample_at(result, r, what).variables.*field;
+  }
+
+ private:
+  /// The sample at `r`'s event point of `result`.
+  template <class AnyResult>
+  const typename AnyResult::Sample& sample_at(const AnyResult& result, const Reader& r, const std::string& what) const {
     require_flown(result, what);
     if (!r.at.event.empty()) {
       std::size_t seen = 0;
       for (const auto& event : result.events) {
-        if (event.source.interrupt && event.name == r.at.event && seen++ == r.at.occurrence)
-          return event.after.variables.*field;
+        if (event.source.interrupt && event.name == r.at.event && seen++ == r.at.occurrence) return event.after;
       }
       throw DomainError("the event '" + r.at.event + "' occurred " + std::to_string(seen) + " times, so " + what +
                             " (at its occurrence " + std::to_string(r.at.occurrence) + ") is not reached",
                         "check the event's criterion and values, or read an occurrence that happens");
     }
-    if (!r.phase) return result.final.variables.*field;
+    if (!r.phase) return result.final;
     if (*r.phase >= result.phase_starts.size()) {
       throw DomainError(
           "the event starting phase " + phases_[*r.phase].name + ", where " + what + " is read, did not occur",
           "check the phases' end criteria");
     }
-    return result.phase_starts[*r.phase].variables.*field;
+    return result.phase_starts[*r.phase];
   }
 
+ protected:
   /// The controls' handles, each named "the control NAME".
   static std::vector<NamedHandle> named_handles(const SearchFormulation& formulation) {
     std::vector<NamedHandle> handles;
@@ -265,6 +304,44 @@ class TrajectoryProblem {
   }
 
  private:
+  /// Throws `InputError` for special variable `i` without a name or a function, with the name of
+  /// a dictionary variable (which it would hide) or of another special variable.
+  void validate_special(std::size_t i) const {
+    const Special& v = specials_[i];
+    if (v.name.empty() || !v.value) {
+      throw InputError(
+          "special variable " + std::to_string(i + 1) + (v.name.empty() ? " has no name" : " has no function"),
+          "give each special variable a name and a function of the sample");
+    }
+    if (lookup_flight_variable<double>(v.name)) {
+      throw InputError("the special variable '" + v.name + "' has the name of a dictionary variable",
+                       "give it a name of its own");
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (specials_[k].name == v.name) {
+        throw InputError("two special variables are named '" + v.name + "'", "give each its own name");
+      }
+    }
+  }
+
+  /// Special variable `i` of `sample`, refused when not finite.
+  double special_value(std::size_t i, const Sample& sample, const std::string& what) const {
+    const double y = specials_[i].value(sample);
+    if (!std::isfinite(y)) {
+      ErrorLocation where;
+      where.time = sample.variables.time;
+      throw DomainError(
+          "the special variable '" + specials_[i].name + "' is " + std::to_string(y) + " where " + what + " reads it",
+          "make its function finite over the trajectory", where);
+    }
+    return y;
+  }
+
+  /// The value `r` reads of `sample`: its dictionary variable or special variable.
+  double value_of(const Reader& r, const Sample& sample, const std::string& what) const {
+    return r.special ? special_value(*r.special, sample, what) : sample.variables.*r.field;
+  }
+
   /// A path constraint's reader: its span's phases, in order, and its extremum.
   Reader path_reader(const Target& t) {
     const std::string what = "the path constraint on " + t.variable;
@@ -299,38 +376,51 @@ class TrajectoryProblem {
     const auto& samples = result.samples;
     const std::size_t first = result.phase_sample[from];
     const std::size_t end = to + 1 < result.phase_sample.size() ? result.phase_sample[to + 1] : samples.size();
-    double best = sense * (result.phase_starts[from].variables.*r.field);
+    const auto at = [&](const Sample& sample) { return sense * value_of(r, sample, what); };
+    double best = at(result.phase_starts[from]);
+    std::vector<double> y(end - std::min(first, end));
+    for (std::size_t i = first; i < end; ++i)
+      y[i - first] = at(samples[i]);
     for (std::size_t i = first; i < end; ++i) {
-      const double y = sense * (samples[i].variables.*r.field);
-      best = std::max(best, y);
+      const double y1 = y[i - first];
+      best = std::max(best, y1);
       if (i == first || i + 1 >= end) continue;
       const double t0 = samples[i - 1].variables.time, t1 = samples[i].variables.time;
       const double t2 = samples[i + 1].variables.time;
-      const double y0 = sense * (samples[i - 1].variables.*r.field), y2 = sense * (samples[i + 1].variables.*r.field);
-      if (!(t0 < t1 && t1 < t2) || !(y >= y0 && y >= y2)) continue;
-      // p(t) = y + b (t - t1) + c/2 (t - t1)^2 through the three points; its vertex y - b^2/(2c).
-      const double h0 = t1 - t0, h1 = t2 - t1, s0 = (y - y0) / h0, s1 = (y2 - y) / h1;
+      const double y0 = y[i - 1 - first], y2 = y[i + 1 - first];
+      if (!(t0 < t1 && t1 < t2) || !(y1 >= y0 && y1 >= y2)) continue;
+      // p(t) = y1 + b (t - t1) + c/2 (t - t1)^2 through the three points; its vertex y1 - b^2/(2c).
+      const double h0 = t1 - t0, h1 = t2 - t1, s0 = (y1 - y0) / h0, s1 = (y2 - y1) / h1;
       const double b = (s0 * h1 + s1 * h0) / (h0 + h1), c = 2.0 * (s1 - s0) / (h0 + h1);
-      if (c < 0.0) best = std::max(best, y - b * b / (2.0 * c));
+      if (c < 0.0) best = std::max(best, y1 - b * b / (2.0 * c));
     }
     return sense * best;
   }
 
-  /// (The samples compute the orbit variables when one is read.)
+  /// (The samples compute the orbit variables when one is read, or when a special variable is:
+  /// its function may read them.)
   Reader reader(const std::string& variable, const EventPoint& at) {
-    const FlightVariableInfo<double>& info = find_flight_variable(variable);
-    options_.orbit_variables = options_.orbit_variables || info.orbit;
     if (!at.phase.empty() && !at.event.empty()) {
       throw InputError(variable + " is read at phase '" + at.phase + "' and at event '" + at.event + "'",
                        "give EventPoint a phase or an event, not both");
     }
     if (!at.event.empty()) require_interrupt(at.event, variable);
-    return {info.field, at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable)),
-            at};
+    Reader r{nullptr, at.phase.empty() ? std::nullopt : std::optional<std::size_t>(phase_index(at.phase, variable)),
+             at};
+    for (std::size_t i = 0; i < specials_.size(); ++i)
+      if (specials_[i].name == variable) r.special = i;
+    if (r.special) {
+      options_.orbit_variables = true;
+    } else {
+      const FlightVariableInfo<double>& info = find_flight_variable(variable);
+      options_.orbit_variables = options_.orbit_variables || info.orbit;
+      r.field = info.field;
+    }
+    return r;
   }
 
   double value(const Result& result, const Reader& r, const std::string& what) const {
-    if (!r.span) return read_at(result, r.field, r, what);
+    if (!r.span) return value_of(r, sample_at(result, r, what), what);
     require_flown(result, what);
     return path_extremum(result, r, what);
   }
@@ -388,6 +478,7 @@ class TrajectoryProblem {
   std::vector<ConstraintSpec> specs_;
   std::vector<Reader> readers_;
   std::optional<Reader> objective_reader_;
+  std::vector<Special> specials_;
 };
 
 }  // namespace post

@@ -5,6 +5,7 @@
 /// study's dispersed or swept inputs. `InputHandles` finds the phase each handle first acts in
 /// and writes values through them.
 
+#include <algorithm>
 #include <concepts>
 #include <cstddef>
 #include <optional>
@@ -16,8 +17,10 @@
 #include "post/core/error.hpp"
 #include "post/core/one_of.hpp"
 #include "post/core/scalar.hpp"
+#include "post/core/table.hpp"
 #include "post/dynamics/launch_site.hpp"
 #include "post/trajectory/phase.hpp"
+#include "post/vehicle/flight_variables.hpp"
 #include "post/vehicle/rocket_engine.hpp"
 
 namespace post {
@@ -175,6 +178,32 @@ class InputHandles {
   /// Whether some handle sets a value of the start (`control::Start`).
   bool moves_start() const { return moves_start_; }
 
+  /// The trajectory time (s) before which handle `j` changes nothing, where the phases tell it
+  /// before any run: a value of a steering table in `time` acts only where its interpolation
+  /// reads it (step: from its own breakpoint, linear: the one before, cubic: two before; the
+  /// values near the table's start, which also shape what lies before it, from the start). None
+  /// for every other handle.
+  std::optional<double> acts_from(std::size_t j, const std::vector<Phase>& phases) const {
+    const auto* node = std::get_if<control::SteeringTableValue>(&handles_[j].handle);
+    if (!node) return std::nullopt;
+    const auto& steering = channel(phases[entry_phase_[j]], node->channel);
+    const auto* table = steering ? model_if<SteeringTable<S>>(*steering) : nullptr;
+    if (!table || find_flight_variable<S>(table->variable).field != &FlightVariables<S>::time) return std::nullopt;
+    const std::size_t width = [&]() -> std::size_t {
+      switch (table->table.options().interpolation) {
+        case Interpolation::step:
+          return 0;
+        case Interpolation::linear:
+          return 1;
+        case Interpolation::cubic:
+          break;
+      }
+      return 2;
+    }();
+    if (node->index < std::max<std::size_t>(1, 2 * width)) return std::nullopt;
+    return to_double(table->table.breakpoints(0)[node->index - width]);
+  }
+
   /// `phases` with `value(j)` (SI) written through each handle j, to the phase it enters.
   template <class Value>
   std::vector<Phase> apply(std::vector<Phase> phases, const Value& value) const {
@@ -210,7 +239,8 @@ class InputHandles {
     throw InputError("there is no phase named '" + handle.phase + "' (used by " + who + ")", "name one of the phases");
   }
 
-  static std::optional<typename Phase::Law>& channel(Phase& phase, SteeringChannel which) {
+  template <class AnyPhase>
+  static auto& channel(AnyPhase& phase, SteeringChannel which) {
     switch (which) {
       case SteeringChannel::roll:
         return phase.roll;

@@ -6,6 +6,7 @@
 /// after every step (or every `sample_interval`) and at the first event, and stops there.
 /// The integrators' loops (leg_integrators.hpp) are written over this.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
@@ -53,8 +54,10 @@ struct Crossing {
 };
 
 /// \brief What a leg flies: the dynamics and the data in force, the criteria (the phase's end
-/// first, then the armed interrupts), the options, where the samples go, and the phase's
-/// counts of evaluations and steps. `t` and `x` are the leg's current point, which it moves.
+/// first, then the armed interrupts), the options, where the samples go, the phase's counts of
+/// evaluations and steps, and the latest time its equations were evaluated at (`reach`: a step's
+/// trial points and the step past an event included). `t` and `x` are the leg's current point,
+/// which it moves.
 template <Dynamics D>
 struct Leg {
   using T = typename D::scalar;
@@ -67,6 +70,7 @@ struct Leg {
   std::vector<TrajectorySample<T, State>>& samples;
   std::size_t& evaluations;
   std::size_t& steps;
+  double& reach;
   T& t;
   State& x;
 
@@ -74,16 +78,27 @@ struct Leg {
   auto derivative() const {
     return [this](const T& time, const State& state) {
       ++evaluations;
+      reached(time);
       return dynamics.derivative(active, time, state);
     };
   }
 
   /// \brief The dictionary at (time, state).
   FlightVariables<T> variables(const T& time, const State& state) const {
+    reached(time);
     FlightVariables<T> v;
     dynamics.derivative(active, time, state, &v);
     return v;
   }
+
+  /// \brief Which smooth piece of the equations (time, state) lies in.
+  auto piece(const T& time, const State& state) const {
+    reached(time);
+    return dynamics.piece(active, time, state);
+  }
+
+ private:
+  void reached(const T& time) const { reach = std::max(reach, to_double(time)); }
 };
 
 /// \brief How a leg ended: at which criterion (0: the phase's end).

@@ -218,7 +218,7 @@ requires requires(const Choice& choice) {
 LegEnd fly_leg(Leg& leg, const Choice& choice, const T&) {
   using State = typename Leg::State;
   const auto rhs = leg.derivative();
-  const auto piece_of = [&](const T& time, const State& state) { return leg.dynamics.piece(leg.active, time, state); };
+  const auto piece_of = [&](const T& time, const State& state) { return leg.piece(time, state); };
   auto integrator = detail::integrator_for(choice);
   const T max_time = T(leg.options.max_time);
   auto session = integrator.begin(rhs, leg.t, leg.x, max_time, piece_of);

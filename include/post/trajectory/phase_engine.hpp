@@ -229,6 +229,7 @@ auto PhaseEngine<D>::rerun_from(const Result& previous, std::size_t k, const std
   result.phase_event = first(previous.phase_event, k);
   result.phase_names = first(previous.phase_names, k);
   result.phase_evaluations = first(previous.phase_evaluations, k);
+  result.phase_reach = first(previous.phase_reach, k);
   Run run;
   run.active.records_orbit = options.orbit_variables || criteria_read_orbit(phases);
   std::size_t current = 0;
@@ -377,6 +378,7 @@ void PhaseEngine<D>::start_phase(const std::vector<Phase>& phases, std::size_t k
   result.phase_sample.push_back(result.samples.size());
   result.phase_names.push_back(phase_name(phases, k));
   result.phase_evaluations.push_back(0);
+  result.phase_reach.push_back(to_double(run.t));
 }
 
 /// Applies phase `k`'s input, cancels the secondary events of the phase before and arms the
@@ -532,8 +534,11 @@ std::optional<double> PhaseEngine<D>::fly_phase(const std::vector<Phase>& phases
     const std::size_t bounds = run.criteria.size();
     for (const double bound : {options.min_altitude, options.max_altitude})
       run.criteria.push_back({&FlightVariables<T>::altitude, T(bound), now.altitude - T(bound)});
-    Leg<D> leg{dynamics_, run.active, run.criteria, options, result.samples, result.phase_evaluations.back(),
-               steps,     run.t,      run.x};
+    Leg<D> leg{dynamics_,      run.active,
+               run.criteria,   options,
+               result.samples, result.phase_evaluations.back(),
+               steps,          result.phase_reach.back(),
+               run.t,          run.x};
     // The integrator in force flies to the next event, statically typed within.
     const LegEnd event =
         visit_model([&](const auto& integrator) { return fly_leg(leg, integrator, run.leg.step); }, run.leg.integrator);

@@ -60,6 +60,10 @@ struct SimulationResult {
   /// The evaluations of the equations of motion by each phase's integrator (the dictionary's
   /// evaluations at samples and event iterates not counted).
   std::vector<std::size_t> phase_evaluations;
+  /// The latest time (s) each phase evaluated its equations at: past its end event by the step
+  /// that found it. A change of the equations that acts only after phase k's reach leaves
+  /// phases 0 to k as they were, so a run with it may restart at phase k + 1.
+  std::vector<double> phase_reach;
   Sample final;
   /// Empty when every phase was flown; otherwise why the run stopped early (an altitude bound).
   std::string termination;
