@@ -138,6 +138,9 @@ TEST_CASE("a 6DOF burn whose autopilot tracks the pitch program flies the 3DOF t
   MESSAGE("fed forward: |dv| " << dv_fed << " m/s, attitude error " << c.final.variables.attitude_error << " rad");
   CHECK(dv_fed < 0.02 * dv);
   CHECK(c.final.variables.attitude_error < 1e-8);
+  // The fed-forward rate reads the steering ahead of each evaluation: the phase's reach, after
+  // which a change of the steering leaves it as it was (restarts), counts it.
+  CHECK(c.phase_reach.back() >= c.final.variables.time + 2e-3);
 }
 
 TEST_CASE("the autopilot's gains are checked, and an unpiloted rigid body still refuses steering") {

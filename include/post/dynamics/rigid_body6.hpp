@@ -155,6 +155,9 @@ class RigidBody6 {
   /// The attitude is integrated: the phases' steering commands the autopilot, if there is one.
   static constexpr bool steers_attitude = kAutopilot;
   static constexpr bool has_guidance = false;
+  /// s: how far past its time an evaluation reads the steering. The commanded attitude's rate
+  /// looks 1 ms ahead, and the load's rate evaluates 1 ms ahead again (dynamics/rate_along.hpp).
+  static constexpr double evaluation_lookahead = kAutopilot ? 2e-3 : 0.0;
 
   RigidBody6(Planet<scalar> planet, A atmosphere, LaunchSite<scalar> site, G gravity, W wind,
              RigidBodyStart<scalar> start, Autopilot autopilot = {})

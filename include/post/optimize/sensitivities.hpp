@@ -133,16 +133,17 @@ inline void require_finite(const Evaluation& e, std::size_t control) {
 }
 
 /// The controls in the order to run their perturbations: for a model that restarts them
-/// (`entry_phase(j)`), those that enter earliest, and so cost most, first, so that the threads
-/// finish together; else in order. The results do not depend on it.
-template <class Model>
-std::vector<std::size_t> longest_first(const Model& model) {
+/// (`restart_phase(nominal, j)`), those that restart earliest, and so cost most, first, so that
+/// the threads finish together; else in order. The results do not depend on it.
+template <class Model, class Nominal>
+std::vector<std::size_t> longest_first(const Model& model, const Nominal& nominal) {
   std::vector<std::size_t> order(model.control_count());
   for (std::size_t j = 0; j < order.size(); ++j)
     order[j] = j;
-  if constexpr (requires { model.entry_phase(std::size_t{}); }) {
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return model.entry_phase(a) < model.entry_phase(b); });
+  if constexpr (requires { model.restart_phase(nominal.result, std::size_t{}); }) {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return model.restart_phase(nominal.result, a) < model.restart_phase(nominal.result, b);
+    });
   }
   return order;
 }
@@ -185,7 +186,7 @@ Sensitivities difference_sensitivities(const Model& model, const typename Model:
     }
     one_sided[j] = per == 2;
   }
-  const std::vector<std::size_t> order = detail::longest_first(model);
+  const std::vector<std::size_t> order = detail::longest_first(model, nominal);
   std::vector<Evaluation> runs(m * per);
   pool.run(m * per, [&](std::size_t slot) {
     const std::size_t task = order[slot / per] * per + slot % per;

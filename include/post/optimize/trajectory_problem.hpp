@@ -411,6 +411,13 @@ class TrajectoryProblem {
       if (specials_[i].name == variable) r.special = i;
     if (r.special) {
       options_.orbit_variables = true;
+    } else if (!specials_.empty() && !lookup_flight_variable<double>(variable)) {
+      std::string names;
+      for (const Special& v : specials_)
+        names += (names.empty() ? "" : ", ") + v.name;
+      throw InputError(
+          "unknown variable '" + variable + "'",
+          "name a special variable (" + names + ") or a dictionary variable ('post variables' lists them)");
     } else {
       const FlightVariableInfo<double>& info = find_flight_variable(variable);
       options_.orbit_variables = options_.orbit_variables || info.orbit;

@@ -56,8 +56,9 @@ struct Crossing {
 /// \brief What a leg flies: the dynamics and the data in force, the criteria (the phase's end
 /// first, then the armed interrupts), the options, where the samples go, the phase's counts of
 /// evaluations and steps, and the latest time its equations were evaluated at (`reach`: a step's
-/// trial points and the step past an event included). `t` and `x` are the leg's current point,
-/// which it moves.
+/// trial points, the step past an event and how far the dynamics look ahead of an evaluation's
+/// time (`D::evaluation_lookahead`, s, where they have one) included). `t` and `x` are the leg's
+/// current point, which it moves.
 template <Dynamics D>
 struct Leg {
   using T = typename D::scalar;
@@ -98,7 +99,14 @@ struct Leg {
   }
 
  private:
-  void reached(const T& time) const { reach = std::max(reach, to_double(time)); }
+  /// The dynamics' look-ahead: how far past its time an evaluation reads the steering.
+  static constexpr double kLookahead = [] {
+    if constexpr (requires { D::evaluation_lookahead; })
+      return D::evaluation_lookahead;
+    else
+      return 0.0;
+  }();
+  void reached(const T& time) const { reach = std::max(reach, to_double(time) + kLookahead); }
 };
 
 /// \brief How a leg ended: at which criterion (0: the phase's end).
