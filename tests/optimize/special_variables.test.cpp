@@ -115,7 +115,7 @@ TEST_CASE("special variables are refused without a name or function, or with a d
   CHECK(problem({{"circular_speed_error", circular_speed_error}, {"circular_speed_error", circular_speed_error}}) ==
         "two special variables are named 'circular_speed_error'");
   CHECK(problem({}) == "unknown variable 'circular_speed_error'");
-  CHECK(problem({{"circular_speed", circular_speed_error}}) == "unknown variable 'circular_speed_error'");
+  CHECK(problem({{"speed_error", circular_speed_error}}) == "unknown variable 'circular_speed_error'");
   // A special variable that is not finite where it is read names itself.
   const Problem nan(sim, phases(), to_circular(), {}, {{"circular_speed_error", [](const Sample&) { return NAN; }}});
   CHECK_THROWS_WITH_AS(nan.evaluate(nan.initial()), doctest::Contains("the special variable 'circular_speed_error' is"),
