@@ -137,6 +137,8 @@ class TrajectoryProblem {
     if (formulation_.controls.empty()) throw InputError("the search has no controls", "give at least one control");
     for (std::size_t i = 0; i < specials_.size(); ++i)
       validate_special(i);
+    for (std::size_t j = 0; j < formulation_.controls.size(); ++j)
+      acts_from_.push_back(handles_.acts_from(j, phases_));
     for (const Control& c : formulation_.controls) {
       if (!(c.perturbation != 0.0) || !std::isfinite(c.perturbation) || !std::isfinite(c.initial) || !(c.unit > 0.0) ||
           (c.scale && !(*c.scale > 0.0))) {
@@ -222,7 +224,7 @@ class TrajectoryProblem {
   /// evaluating before the value acts (`InputHandles::acts_from`, `SimulationResult::phase_reach`).
   std::size_t restart_phase(const Result& nominal, std::size_t j) const {
     std::size_t k = entry_phase(j);
-    const std::optional<double> from = handles_.acts_from(j, phases_);
+    const std::optional<double>& from = acts_from_[j];
     if (!from) return k;
     while (k + 1 < nominal.phase_starts.size() && nominal.phase_reach[k] < *from)
       ++k;
@@ -486,6 +488,9 @@ class TrajectoryProblem {
   std::vector<Reader> readers_;
   std::optional<Reader> objective_reader_;
   std::vector<Special> specials_;
+  /// Per control, the time before which it changes nothing, where the phases tell it (the
+  /// controls write values, never the tables' breakpoints, so it is found once).
+  std::vector<std::optional<double>> acts_from_;
 };
 
 }  // namespace post
